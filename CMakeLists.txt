@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(macromd VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MACROMD_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+option(MACROMD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MACROMD_TESTS "Build the test suite" ON)
+option(MACROMD_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MACROMD_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(MACROMD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The git commit goes into --version and every run manifest.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE MACROMD_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT MACROMD_GIT_COMMIT)
+  set(MACROMD_GIT_COMMIT "unknown")
+endif()
+configure_file(src/macromd/version.hpp.in ${CMAKE_BINARY_DIR}/generated/macromd/version.hpp @ONLY)
+
+file(GLOB_RECURSE MACROMD_SOURCES CONFIGURE_DEPENDS src/macromd/*.cpp)
+list(FILTER MACROMD_SOURCES EXCLUDE REGEX "src/macromd/app/main\\.cpp$")
+add_library(macromd STATIC ${MACROMD_SOURCES})
+target_include_directories(macromd PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(macromd PUBLIC OpenMP::OpenMP_CXX fmt::fmt)
+
+add_executable(macromd_cli src/macromd/app/main.cpp)
+set_target_properties(macromd_cli PROPERTIES OUTPUT_NAME macromd)
+target_link_libraries(macromd_cli PRIVATE macromd)
+
+if(MACROMD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MACROMD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,68 @@
+// The `macromd` command line. Errors a user made are printed as `file:line:column: message`
+// and exit with status 2; a run that fails exits with 1.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "macromd/core/error.hpp"
+#include "macromd/engine/simulation.hpp"
+#include "macromd/force/lennard_jones.hpp"
+#include "macromd/force/pair_force.hpp"
+#include "macromd/io/thermo_log.hpp"
+#include "macromd/scene/liquid.hpp"
+#include "macromd/version.hpp"
+
+namespace {
+
+using namespace macromd;
+
+// The built-in demo: a 2D Lennard-Jones liquid (the reference workload) printing its thermo table.
+int run_demo(int cells, std::int64_t steps, std::int64_t interval) {
+  LiquidSpec spec;
+  spec.cells = cells;
+  System<2> system = make_lattice_liquid<2>(spec);
+  ForceField<2> forces;
+  forces.add(std::make_unique<PairForce<2, LennardJones>>(system.pairs));
+  const std::size_t n = system.particles.n_local();
+  Simulation<2> sim(std::move(system), std::move(forces), EngineSettings{});
+  sim.add_observer(std::make_unique<ThermoLog<2>>(interval, "", &std::cout));
+  fmt::print("2D Lennard-Jones liquid: {} particles, density {}, T {}, {} steps of dt 0.005\n", n,
+             spec.density, spec.temperature, steps);
+  sim.setup();
+  sim.run(steps);
+  sim.finish();
+  fmt::print("neighbour-list rebuilds: {}\n", sim.neighbors().rebuilds());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"macromd: macro-scale molecular dynamics with quasi-particles"};
+  app.set_version_flag("--version", fmt::format("macromd {} ({})", kVersion, kGitCommit));
+  app.require_subcommand(1);
+
+  int cells = 50;
+  std::int64_t steps = 1000, interval = 100;
+  CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
+  demo->add_option("--cells", cells, "hex unit cells per axis (2 particles each)")
+      ->check(CLI::Range(2, 100000));
+  demo->add_option("--steps", steps, "number of steps")->check(CLI::NonNegativeNumber);
+  demo->add_option("--thermo", interval, "thermo interval in steps")->check(CLI::PositiveNumber);
+
+  try {
+    app.parse(argc, argv);
+    if (*demo) return run_demo(cells, steps, interval);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.formatted() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

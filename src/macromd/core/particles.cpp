@@ -1,0 +1,98 @@
+#include "macromd/core/particles.hpp"
+
+#include <cassert>
+
+namespace macromd {
+namespace {
+
+template <typename T>
+void permute_column(std::vector<T>& column, std::span<const std::uint32_t> order) {
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = column[order[k]];
+  column.swap(out);
+}
+
+template <typename T>
+void compact_column(std::vector<T>& column, std::span<const char> remove) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < remove.size(); ++i)
+    if (!remove[i]) column[kept++] = column[i];
+  column.resize(kept);
+}
+
+}  // namespace
+
+template <int D>
+void Particles<D>::add(const Vec<D>& r, const Vec<D>& u, int species_index,
+                       std::int64_t global_id, int group_index) {
+  assert(n_ghost() == 0);
+  for (int d = 0; d < D; ++d) {
+    x[d].push_back(r[d]);
+    v[d].push_back(u[d]);
+  }
+  species.push_back(species_index);
+  id.push_back(global_id);
+  group.push_back(group_index);
+  ++n_local_;
+  resize_owned_columns();
+}
+
+template <int D>
+void Particles<D>::clear_ghosts() {
+  for (int d = 0; d < D; ++d) {
+    x[d].resize(n_local_);
+    v[d].resize(n_local_);
+  }
+  species.resize(n_local_);
+  id.resize(n_local_);
+  group.resize(n_local_);
+}
+
+template <int D>
+void Particles<D>::add_ghost(std::size_t source, const Vec<D>& shift) {
+  for (int d = 0; d < D; ++d) {
+    x[d].push_back(x[d][source] + shift[d]);
+    v[d].push_back(v[d][source]);
+  }
+  species.push_back(species[source]);
+  id.push_back(id[source]);
+  group.push_back(group[source]);
+}
+
+template <int D>
+void Particles<D>::permute(std::span<const std::uint32_t> order) {
+  assert(n_ghost() == 0 && order.size() == n_local_);
+  for (int d = 0; d < D; ++d) {
+    permute_column(x[d], order);
+    permute_column(v[d], order);
+  }
+  permute_column(species, order);
+  permute_column(id, order);
+  permute_column(group, order);
+}
+
+template <int D>
+void Particles<D>::remove_flagged(std::span<const char> remove) {
+  assert(n_ghost() == 0 && remove.size() == n_local_);
+  for (int d = 0; d < D; ++d) {
+    compact_column(x[d], remove);
+    compact_column(v[d], remove);
+  }
+  compact_column(species, remove);
+  compact_column(id, remove);
+  compact_column(group, remove);
+  n_local_ = id.size();
+  resize_owned_columns();
+}
+
+template <int D>
+void Particles<D>::resize_owned_columns() {
+  for (int d = 0; d < D; ++d) f[d].resize(n_local_);
+  pe.resize(n_local_);
+  for (auto& c : virial) c.resize(n_local_);
+}
+
+template class Particles<2>;
+template class Particles<3>;
+
+}  // namespace macromd

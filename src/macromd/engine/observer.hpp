@@ -1,0 +1,42 @@
+#pragma once
+// Observers look at the system at whole steps on their own interval: thermo log, trajectory
+// writers, field averagers, renderers, checkpoints. They read; they never change a particle.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "macromd/core/system.hpp"
+
+namespace macromd {
+
+template <int D>
+struct StepInfo {
+  double dt = 0.0;
+  // Whole-step velocities of the owned particles (the state itself carries half-step ones).
+  const std::array<std::vector<double>, D>* velocity = nullptr;
+  std::int64_t neighbor_rebuilds = 0;
+  std::int64_t last_step = 0;  // the step the current run will end on
+};
+
+template <int D>
+class Observer {
+ public:
+  explicit Observer(std::int64_t interval) : interval_(interval) {}
+  virtual ~Observer() = default;
+
+  // Due at every multiple of the interval; an interval of 0 means never (but the final step).
+  [[nodiscard]] bool due(std::int64_t step) const {
+    return interval_ > 0 && step % interval_ == 0;
+  }
+  [[nodiscard]] std::int64_t interval() const { return interval_; }
+
+  // Called on due steps with per-particle energies and virials tallied.
+  virtual void observe(const System<D>& system, const StepInfo<D>& info) = 0;
+  // Called once when the run is over (or stops on an error): complete and rename files.
+  virtual void finish(const System<D>&) {}
+
+ private:
+  std::int64_t interval_;
+};
+
+}  // namespace macromd

@@ -1,0 +1,158 @@
+#include "macromd/engine/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "macromd/core/error.hpp"
+
+namespace macromd {
+
+template <int D>
+Simulation<D>::Simulation(System<D> system, ForceField<D> forces, EngineSettings settings)
+    : system_(std::move(system)),
+      forces_(std::move(forces)),
+      settings_(settings),
+      neighbors_(system_.pairs.max_cutoff(), settings.skin),
+      integrator_(settings.dt) {}
+
+template <int D>
+void Simulation<D>::add_observer(std::unique_ptr<Observer<D>> observer) {
+  observers_.push_back(std::move(observer));
+}
+
+template <int D>
+void validate_setup(const System<D>& system, const EngineSettings& settings) {
+  validate(system.box);
+  if (!(settings.dt > 0.0) || !std::isfinite(settings.dt))
+    throw InputError(fmt::format("timestep must be a positive number, got {}", settings.dt));
+  if (!(settings.skin >= 0.0))
+    throw InputError(fmt::format("neighbour skin must be >= 0, got {}", settings.skin));
+
+  const PairTable& pairs = system.pairs;
+  for (int d = 0; d < D; ++d) {
+    if (!system.box.periodic(d)) continue;
+    const double half = 0.5 * system.box.length(d);
+    for (int a = 0; a < pairs.size(); ++a)
+      for (int b = a; b < pairs.size(); ++b)
+        if (pairs(a, b).cutoff > half)
+          throw InputError(
+              fmt::format("cutoff {} of pair '{}'-'{}' is larger than half the periodic box "
+                          "length along {} ({})",
+                          pairs(a, b).cutoff, pairs.species()[a].name, pairs.species()[b].name,
+                          kAxisName[d], half),
+              {}, "make the box larger or the cutoff shorter");
+    if (pairs.max_cutoff() + settings.skin > system.box.length(d))
+      throw InputError(fmt::format("cutoff + skin ({}) exceeds the periodic box length along {} ({})",
+                                   pairs.max_cutoff() + settings.skin, kAxisName[d],
+                                   system.box.length(d)));
+  }
+
+  if (system.groups.empty()) throw InputError("the system has no group");
+  const auto& p = system.particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    if (p.species[i] < 0 || p.species[i] >= pairs.size())
+      throw InputError(fmt::format("particle {} has species index {}, but only {} species exist",
+                                   p.id[i], p.species[i], pairs.size()));
+    if (p.group[i] < 0 || p.group[i] >= static_cast<int>(system.groups.size()))
+      throw InputError(fmt::format("particle {} has group index {}, but only {} groups exist",
+                                   p.id[i], p.group[i], system.groups.size()));
+    for (int d = 0; d < D; ++d) {
+      const double xd = p.x[d][i];
+      const bool inside = system.box.periodic(d)
+                              ? xd >= system.box.lo[d] && xd < system.box.hi[d]
+                              : xd >= system.box.lo[d] && xd <= system.box.hi[d];
+      if (!inside || !std::isfinite(p.v[d][i]))
+        throw InputError(fmt::format(
+            "particle {} (species '{}') is outside the box at start: {} = {} is not in [{}, {}{}",
+            p.id[i], pairs.species()[p.species[i]].name, kAxisName[d], xd, system.box.lo[d],
+            system.box.hi[d], system.box.periodic(d) ? ")" : "]"));
+    }
+  }
+}
+
+template <int D>
+void validate_start_distances(const System<D>& system, const NeighborList<D>& neighbors,
+                              const EngineSettings& settings) {
+  if (settings.allow_close_start) return;
+  const auto& p = system.particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    for (const std::uint32_t j : neighbors.of(i)) {
+      const PairParams& pp = system.pairs(p.species[i], p.species[j]);
+      const double limit = settings.min_start_distance * pp.sigma;
+      double r2 = 0.0;
+      for (int d = 0; d < D; ++d) r2 += (p.x[d][i] - p.x[d][j]) * (p.x[d][i] - p.x[d][j]);
+      if (r2 < limit * limit)
+        throw InputError(
+            fmt::format("particles {} and {} start {:.4g} apart, closer than {} sigma ({:.4g}) "
+                        "of pair '{}'-'{}': the repulsion would throw them apart",
+                        p.id[i], p.id[j], std::sqrt(r2), settings.min_start_distance, limit,
+                        system.pairs.species()[p.species[i]].name,
+                        system.pairs.species()[p.species[j]].name),
+            {}, "space the particles further apart, or allow close starts explicitly");
+    }
+  }
+}
+
+template <int D>
+bool Simulation<D>::any_observer_due(std::int64_t step) const {
+  for (const auto& o : observers_)
+    if (o->due(step)) return true;
+  return false;
+}
+
+template <int D>
+std::array<std::vector<double>, D> Simulation<D>::whole_step_velocities() const {
+  std::array<std::vector<double>, D> v;
+  integrator_.whole_step_velocities(system_, v);
+  return v;
+}
+
+template <int D>
+void Simulation<D>::notify(std::int64_t last_step) {
+  integrator_.whole_step_velocities(system_, velocity_scratch_);
+  StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step};
+  for (const auto& o : observers_)
+    if (o->due(system_.step)) o->observe(system_, info);
+}
+
+template <int D>
+void Simulation<D>::setup() {
+  validate_setup(system_, settings_);
+  neighbors_.rebuild(system_);
+  validate_start_distances(system_, neighbors_, settings_);
+  const bool observe = any_observer_due(system_.step);
+  forces_.compute(system_, neighbors_, observe);
+  integrator_.start_from_whole_step(system_);
+  if (observe) notify(system_.step);
+  ready_ = true;
+}
+
+template <int D>
+void Simulation<D>::run(std::int64_t steps) {
+  if (!ready_) setup();
+  const std::int64_t last = system_.step + steps;
+  while (system_.step < last) {
+    integrator_.advance(system_);                 // kick with F(n), drift to n+1, reflect
+    neighbors_.update_if_needed(system_);         // Verlet list with skin; ghosts follow
+    const bool observe = any_observer_due(system_.step);
+    forces_.compute(system_, neighbors_, observe);  // F(n+1)
+    if (observe) notify(last);
+  }
+}
+
+template <int D>
+void Simulation<D>::finish() {
+  for (const auto& o : observers_) o->finish(system_);
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+template void validate_setup<2>(const System<2>&, const EngineSettings&);
+template void validate_setup<3>(const System<3>&, const EngineSettings&);
+template void validate_start_distances<2>(const System<2>&, const NeighborList<2>&,
+                                          const EngineSettings&);
+template void validate_start_distances<3>(const System<3>&, const NeighborList<3>&,
+                                          const EngineSettings&);
+
+}  // namespace macromd

@@ -1,0 +1,70 @@
+#pragma once
+// The engine: a System, the model that acts on it (force terms, group motion rules), how it is
+// executed (neighbour list, leap-frog) and who watches (observers). The main loop reads like
+// the algorithm of the paper, section 4.
+#include <memory>
+#include <vector>
+
+#include "macromd/core/system.hpp"
+#include "macromd/engine/observer.hpp"
+#include "macromd/force/force_term.hpp"
+#include "macromd/integrate/leap_frog.hpp"
+#include "macromd/neighbor/neighbor_list.hpp"
+
+namespace macromd {
+
+struct EngineSettings {
+  double dt = 0.005;
+  double skin = 0.3;
+  // Particles closer than this many sigma of their pair at start are refused unless allowed:
+  // the repulsion would throw them apart at once.
+  double min_start_distance = 0.5;
+  bool allow_close_start = false;
+};
+
+template <int D>
+class Simulation {
+ public:
+  Simulation(System<D> system, ForceField<D> forces, EngineSettings settings);
+
+  void add_observer(std::unique_ptr<Observer<D>> observer);
+
+  // Validates the set-up (throws InputError naming what is wrong), builds the neighbour list,
+  // computes F(0), turns the initial whole-step velocities into leap-frog's v(-1/2), and lets
+  // due observers see step 0. Called once, before the first run().
+  void setup();
+  // Advances `steps` steps. May be called again (stages); observers keep their intervals.
+  void run(std::int64_t steps);
+  // Lets every observer complete its files.
+  void finish();
+
+  [[nodiscard]] const System<D>& system() const { return system_; }
+  [[nodiscard]] System<D>& mutable_system() { return system_; }
+  [[nodiscard]] const NeighborList<D>& neighbors() const { return neighbors_; }
+  [[nodiscard]] const LeapFrog<D>& integrator() const { return integrator_; }
+  [[nodiscard]] const EngineSettings& settings() const { return settings_; }
+  [[nodiscard]] std::array<std::vector<double>, D> whole_step_velocities() const;
+
+ private:
+  [[nodiscard]] bool any_observer_due(std::int64_t step) const;
+  void notify(std::int64_t last_step);
+
+  System<D> system_;
+  ForceField<D> forces_;
+  EngineSettings settings_;
+  NeighborList<D> neighbors_;
+  LeapFrog<D> integrator_;
+  std::vector<std::unique_ptr<Observer<D>>> observers_;
+  std::array<std::vector<double>, D> velocity_scratch_;
+  bool ready_ = false;
+};
+
+// The checks setup() makes before any work, exposed for `macromd check`.
+template <int D>
+void validate_setup(const System<D>& system, const EngineSettings& settings);
+// Refuses pairs closer than settings.min_start_distance sigma (needs a built list).
+template <int D>
+void validate_start_distances(const System<D>& system, const NeighborList<D>& neighbors,
+                              const EngineSettings& settings);
+
+}  // namespace macromd

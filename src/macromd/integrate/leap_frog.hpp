@@ -1,0 +1,42 @@
+#pragma once
+// Leap-frog integration, paper Eq. 24-25, in reduced units:
+//   v(n+1/2) = v(n-1/2) + F(n)/m dt,     r(n+1) = r(n) + v(n+1/2) dt.
+// Velocities live at half steps and positions at whole steps. The velocity at a whole step,
+// needed for the kinetic energy and temperature, is v(n) = v(n-1/2) + F(n)/(2m) dt, the mean
+// of the two half-step velocities around it; this is exactly the velocity of the equivalent
+// velocity-Verlet scheme, so the energies agree with LAMMPS's `fix nve` step by step.
+//
+// Group motion rules are applied in the same pass: fixed particles keep v = 0 and do not move,
+// kinematic ones move with their group's prescribed velocity whatever the force.
+#include <array>
+#include <vector>
+
+#include "macromd/core/system.hpp"
+
+namespace macromd {
+
+template <int D>
+class LeapFrog {
+ public:
+  explicit LeapFrog(double dt) : dt_(dt) {}
+
+  [[nodiscard]] double dt() const { return dt_; }
+  void set_dt(double dt) { dt_ = dt; }
+
+  // One kick and drift with the current forces F(n); then reflecting faces act, and the clock
+  // moves to step n+1.
+  void advance(System<D>& system) const;
+
+  // Converts whole-step velocities v(n) into the half-step v(n-1/2) = v(n) - F(n)/(2m) dt that
+  // leap-frog carries; done once, after the first force evaluation.
+  void start_from_whole_step(System<D>& system) const;
+
+  // Velocities at the current whole step, for observers (owned particles).
+  void whole_step_velocities(const System<D>& system,
+                             std::array<std::vector<double>, D>& out) const;
+
+ private:
+  double dt_;
+};
+
+}  // namespace macromd

@@ -1,0 +1,84 @@
+#include "macromd/io/thermo_log.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "macromd/core/error.hpp"
+
+namespace macromd {
+
+template <int D>
+ThermoLog<D>::ThermoLog(std::int64_t interval, std::string csv_path, std::ostream* table)
+    : Observer<D>(interval), csv_path_(std::move(csv_path)), table_(table) {
+  if (csv_path_.empty()) return;
+  const std::string part = csv_path_ + ".part";
+  csv_ = std::fopen(part.c_str(), "w");
+  if (!csv_) throw RunError(fmt::format("cannot write {}: {}", part, std::strerror(errno)));
+  std::fputs((csv_header() + "\n").c_str(), csv_);
+}
+
+template <int D>
+ThermoLog<D>::~ThermoLog() {
+  if (csv_) std::fclose(csv_);
+}
+
+template <int D>
+std::string ThermoLog<D>::csv_header() {
+  std::string h =
+      "step,time,n_particles,temperature,kinetic_energy,potential_energy,total_energy,pressure";
+  for (int d = 0; d < D; ++d) h += fmt::format(",momentum_{}", kAxisName[d]);
+  h += ",lost,neighbor_rebuilds";
+  return h;
+}
+
+template <int D>
+std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
+  std::string r = fmt::format("{},{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}", t.step,
+                              t.time, t.n, t.temperature, t.kinetic_energy, t.potential_energy,
+                              t.total_energy, t.pressure);
+  for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", t.momentum[d]);
+  r += fmt::format(",{},{}", t.lost, t.neighbor_rebuilds);
+  return r;
+}
+
+template <int D>
+void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
+  Thermo<D> t = measure_thermo(system, *info.velocity);
+  t.neighbor_rebuilds = info.neighbor_rebuilds;
+  history_.push_back(t);
+  if (csv_) {
+    const std::string row = csv_row(t) + "\n";
+    if (std::fputs(row.c_str(), csv_) == EOF)
+      throw RunError(fmt::format("cannot write {}.part: {}", csv_path_, std::strerror(errno)));
+  }
+  if (table_) {
+    if (rows_printed_ % 40 == 0)
+      *table_ << fmt::format("{:>10} {:>10} {:>9} {:>12} {:>13} {:>13} {:>13} {:>11}\n", "step",
+                             "time", "N", "temperature", "kinetic", "potential", "total",
+                             "pressure");
+    *table_ << fmt::format(
+        "{:>10} {:>10.4f} {:>9} {:>12.6f} {:>13.8f} {:>13.8f} {:>13.8f} {:>11.5f}\n", t.step,
+        t.time, t.n, t.temperature, t.kinetic_energy, t.potential_energy, t.total_energy,
+        t.pressure);
+    ++rows_printed_;
+  }
+}
+
+template <int D>
+void ThermoLog<D>::finish(const System<D>&) {
+  if (!csv_) return;
+  const bool flushed = std::fflush(csv_) == 0;
+  const bool closed = std::fclose(csv_) == 0;
+  csv_ = nullptr;
+  if (!flushed || !closed)
+    throw RunError(fmt::format("cannot complete {}.part: {}", csv_path_, std::strerror(errno)));
+  std::filesystem::rename(csv_path_ + ".part", csv_path_);
+}
+
+template class ThermoLog<2>;
+template class ThermoLog<3>;
+
+}  // namespace macromd

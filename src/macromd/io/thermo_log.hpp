@@ -1,0 +1,42 @@
+#pragma once
+// The thermo log: one row of global observables (analysis/thermo.hpp) per interval, to
+// `thermo.csv` and, optionally, as an aligned table to a terminal stream.
+//
+// thermo.csv columns (reduced units, energies per particle):
+//   step, time, n_particles, temperature, kinetic_energy, potential_energy, total_energy,
+//   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds
+// The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
+// so a file under the final name is always complete.
+#include <cstdio>
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include "macromd/analysis/thermo.hpp"
+#include "macromd/engine/observer.hpp"
+
+namespace macromd {
+
+template <int D>
+class ThermoLog final : public Observer<D> {
+ public:
+  // `csv_path` may be empty (no file); `table` may be null (no table).
+  ThermoLog(std::int64_t interval, std::string csv_path, std::ostream* table);
+  ~ThermoLog() override;
+
+  void observe(const System<D>& system, const StepInfo<D>& info) override;
+  void finish(const System<D>& system) override;
+
+  [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
+  [[nodiscard]] static std::string csv_header();
+  [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
+
+ private:
+  std::string csv_path_;
+  std::FILE* csv_ = nullptr;
+  std::ostream* table_;
+  std::int64_t rows_printed_ = 0;
+  std::vector<Thermo<D>> history_;
+};
+
+}  // namespace macromd
