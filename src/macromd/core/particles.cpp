@@ -60,6 +60,17 @@ void Particles<D>::add_ghost(std::size_t source, const Vec<D>& shift) {
 }
 
 template <int D>
+void Particles<D>::add_far_ghost(const Vec<D>& r) {
+  for (int d = 0; d < D; ++d) {
+    x[d].push_back(r[d]);
+    v[d].push_back(0.0);
+  }
+  species.push_back(0);
+  id.push_back(-1);
+  group.push_back(0);
+}
+
+template <int D>
 void Particles<D>::permute(std::span<const std::uint32_t> order) {
   assert(n_ghost() == 0 && order.size() == n_local_);
   for (int d = 0; d < D; ++d) {

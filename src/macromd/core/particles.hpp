@@ -69,6 +69,9 @@ class Particles {
   void clear_ghosts();
   // Appends a ghost copy of particle `source` (owned or ghost) displaced by `shift`.
   void add_ghost(std::size_t source, const Vec<D>& shift);
+  // Appends a ghost that is no particle's copy, placed at `r` far outside the box: neighbour
+  // tables pad their rows with it, so that padded entries fail the cutoff test.
+  void add_far_ghost(const Vec<D>& r);
 
   // Reorders the owned particles so that new index k holds old particle order[k]. No ghosts.
   void permute(std::span<const std::uint32_t> order);

@@ -77,7 +77,7 @@ void validate_start_distances(const System<D>& system, const NeighborList<D>& ne
   if (settings.allow_close_start) return;
   const auto& p = system.particles;
   for (std::size_t i = 0; i < p.n_local(); ++i) {
-    for (const std::uint32_t j : neighbors.of(i)) {
+    for (const std::uint32_t j : neighbors.neighbors_of(i)) {
       const PairParams& pp = system.pairs(p.species[i], p.species[j]);
       const double limit = settings.min_start_distance * pp.sigma;
       double r2 = 0.0;

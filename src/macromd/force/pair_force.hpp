@@ -5,6 +5,7 @@
 // per-species-pair parameters, are compile-time switches of the same loop body.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -33,12 +34,15 @@ class PairForce final : public ForceTerm<D> {
   }
 
  private:
+  // kLanes particles of one block per SIMD vector: lane k reads particle k's m-th neighbour
+  // (see neighbor_list.hpp). Padded entries point at the far ghost and fail the cutoff test.
   template <bool kTally, bool kMixed>
   void loop(System<D>& system, const NeighborList<D>& neighbors) const {
+    constexpr int kSym = kSymComponents<D>;
     auto& p = system.particles;
     const std::size_t n = p.n_local();
+    const std::size_t n_blocks = neighbors.blocks();
     const std::uint32_t* __restrict table = neighbors.table();
-    const std::uint32_t* __restrict counts = neighbors.counts();
     const std::size_t stride = neighbors.stride();
     const int* __restrict species = p.species.data();
     const typename Potential::Pair* __restrict params = params_.data();
@@ -50,43 +54,56 @@ class PairForce final : public ForceTerm<D> {
       f[d] = p.f[d].data();
     }
     double* __restrict pe = p.pe.data();
-    std::array<double*, kSymComponents<D>> vir;
-    for (int c = 0; c < kSymComponents<D>; ++c) vir[c] = p.virial[c].data();
+    std::array<double*, kSym> vir;
+    for (int c = 0; c < kSym; ++c) vir[c] = p.virial[c].data();
 
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t* __restrict row = table + i * stride;
-      const std::uint32_t count = counts[i];
-      const typename Potential::Pair* __restrict row_params =
-          kMixed ? params + static_cast<std::size_t>(species[i]) * ns : params;
-      double xi[D], fi[D] = {};
-      for (int d = 0; d < D; ++d) xi[d] = x[d][i];
-      double energy = 0.0;
-      double w[kSymComponents<D>] = {};
-      for (std::uint32_t k = 0; k < count; ++k) {
-        const std::uint32_t j = row[k];
-        double dx[D], r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          dx[d] = xi[d] - x[d][j];
-          r2 += dx[d] * dx[d];
-        }
-        const auto& pp = kMixed ? row_params[species[j]] : row_params[0];
-        if (r2 >= pp.rc2) continue;
-        const PairTerm t = Potential::evaluate(r2, pp);
-        for (int d = 0; d < D; ++d) fi[d] += t.force_over_r * dx[d];
-        if constexpr (kTally) {
-          energy += t.energy;
-          int c = 0;
-          for (int a = 0; a < D; ++a) w[c++] += dx[a] * dx[a] * t.force_over_r;
-          for (int a = 0; a < D; ++a)
-            for (int b = a + 1; b < D; ++b) w[c++] += dx[a] * dx[b] * t.force_over_r;
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+      const std::size_t first = b * kLanes;
+      const std::size_t lanes = std::min(kLanes, n - first);
+      alignas(64) double xi[D][kLanes];
+      alignas(64) double fi[D][kLanes] = {};
+      alignas(64) double energy[kLanes] = {};
+      alignas(64) double w[kSym][kLanes] = {};
+      alignas(64) int si[kLanes] = {};
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        for (int d = 0; d < D; ++d) xi[d][k] = k < lanes ? x[d][first + k] : 0.0;
+        if constexpr (kMixed) si[k] = k < lanes ? species[first + k] * ns : 0;
+      }
+      const std::uint32_t* __restrict rows = table + b * stride * kLanes;
+      const std::uint32_t length = neighbors.block_length(b);
+      for (std::uint32_t m = 0; m < length; ++m) {
+        const std::uint32_t* __restrict js = rows + m * kLanes;
+#pragma omp simd
+        for (std::size_t k = 0; k < kLanes; ++k) {
+          const std::uint32_t j = js[k];
+          double dx[D], r2 = 0.0;
+          for (int d = 0; d < D; ++d) {
+            dx[d] = xi[d][k] - x[d][j];
+            r2 += dx[d] * dx[d];
+          }
+          const auto& pp = kMixed ? params[si[k] + species[j]] : params[0];
+          const bool inside = r2 < pp.rc2;
+          const PairTerm t = Potential::evaluate(r2, pp);
+          const double fr = inside ? t.force_over_r : 0.0;
+          for (int d = 0; d < D; ++d) fi[d][k] += fr * dx[d];
+          if constexpr (kTally) {
+            energy[k] += inside ? t.energy : 0.0;
+            int c = 0;
+            for (int a = 0; a < D; ++a) w[c++][k] += dx[a] * dx[a] * fr;
+            for (int a = 0; a < D; ++a)
+              for (int e = a + 1; e < D; ++e) w[c++][k] += dx[a] * dx[e] * fr;
+          }
         }
       }
-      for (int d = 0; d < D; ++d) f[d][i] += fi[d];
-      if constexpr (kTally) {
-        // Each pair appears in both partners' rows: half of its energy and virial to each.
-        pe[i] += 0.5 * energy;
-        for (int c = 0; c < kSymComponents<D>; ++c) vir[c][i] += 0.5 * w[c];
+      for (std::size_t k = 0; k < lanes; ++k) {
+        const std::size_t i = first + k;
+        for (int d = 0; d < D; ++d) f[d][i] += fi[d][k];
+        if constexpr (kTally) {
+          // Each pair appears in both partners' rows: half of its energy and virial to each.
+          pe[i] += 0.5 * energy[k];
+          for (int c = 0; c < kSym; ++c) vir[c][i] += 0.5 * w[c][k];
+        }
       }
     }
   }

@@ -58,13 +58,25 @@ bool NeighborList<D>::update_if_needed(System<D>& system) {
 }
 
 template <int D>
+void NeighborList<D>::define_grid(const System<D>& system) {
+  // Ghosts reach `range` beyond periodic faces; on other axes particles stay in the box (open
+  // ones have just been removed, reflecting ones mirrored back).
+  const double range = cutoff_ + skin_;
+  Vec<D> lo = system.box.lo, hi = system.box.hi;
+  for (int d = 0; d < D; ++d) {
+    if (!system.box.periodic(d)) continue;
+    lo[d] -= range;
+    hi[d] += range;
+  }
+  grid_.define(lo, hi, range);
+}
+
+template <int D>
 void NeighborList<D>::sort_in_cell_order(System<D>& system) {
   auto& p = system.particles;
-  const std::size_t n = p.n_local();
-  grid_.define(system.box.lo, system.box.hi, cutoff_ + skin_);
-  grid_.bin(p.x, n);
+  grid_.bin(p.x, p.n_local());
   std::vector<std::uint32_t> order;
-  order.reserve(n);
+  order.reserve(p.n_local());
   for (std::size_t c = 0; c < grid_.cell_count(); ++c)
     for (std::uint32_t i : grid_.members(c)) order.push_back(i);
   p.permute(order);
@@ -77,24 +89,25 @@ void NeighborList<D>::rebuild(System<D>& system) {
   require_finite_positions(system);
   last_removed_ = remove_escaped(system);
   wrap_periodic_axes(system);
-  const double range = cutoff_ + skin_;
+  define_grid(system);
   sort_in_cell_order(system);
-  halo_.build(p, system.box, range);
-
-  Vec<D> lo = system.box.lo, hi = system.box.hi;
-  for (int d = 0; d < D; ++d) {
-    if (!system.box.periodic(d)) continue;
-    lo[d] -= range;
-    hi[d] += range;
-  }
-  grid_.define(lo, hi, range);
+  halo_.build(p, system.box, cutoff_ + skin_);
   grid_.bin(p.x, p.size());
+
+  // The far ghost sits well outside any box, at a distance whose powers neither overflow nor
+  // become denormal in a force evaluation.
+  Vec<D> far = system.box.hi;
+  for (int d = 0; d < D; ++d) far[d] += 1e6 * (1.0 + system.box.length(d));
+  far_index_ = static_cast<std::uint32_t>(p.size());
+  p.add_far_ghost(far);
 
   const std::size_t n = p.n_local();
   count_.assign(n, 0);
+  block_length_.assign((n + kLanes - 1) / kLanes, 0);
   if (stride_ == 0) stride_ = 16;
   while (!fill(system)) {
   }
+  pad_rows();
   for (int d = 0; d < D; ++d) x_at_build_[d].assign(p.x[d].begin(), p.x[d].begin() + n);
   ++rebuilds_;
 }
@@ -103,45 +116,92 @@ template <int D>
 bool NeighborList<D>::fill(const System<D>& system) {
   const auto& p = system.particles;
   const std::size_t n = p.n_local();
-  table_.resize(n * stride_);
+  table_.resize(block_length_.size() * stride_ * kLanes);
   const double range2 = (cutoff_ + skin_) * (cutoff_ + skin_);
-  const auto cells = grid_.cell_index();
+  const std::size_t n_cells = grid_.cell_count();
   std::size_t longest = 0;
-#pragma omp parallel for schedule(static) reduction(max : longest)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::array<int, D> home = grid_.coords_of(cells[i]);
-    std::uint32_t* row = table_.data() + i * stride_;
-    std::size_t k = 0;
-    std::array<int, D> c;
-    // Visit the 3^D cells around `home`, lowest axis fastest.
-    for (int s = 0; s < (D == 2 ? 9 : 27); ++s) {
-      int rest = s;
-      bool inside = true;
-      for (int d = 0; d < D; ++d) {
-        c[d] = home[d] + rest % 3 - 1;
-        rest /= 3;
-        inside = inside && c[d] >= 0 && c[d] < grid_.cells_along(d);
-      }
-      if (!inside) continue;
-      for (const std::uint32_t j : grid_.members(grid_.index_of(c))) {
-        if (j == i) continue;
-        double r2 = 0.0;
+#pragma omp parallel reduction(max : longest)
+  {
+    // Candidates of one cell: the particles of the 3^D cells around it, copied contiguously so
+    // that each owned particle of the cell scans them at unit stride.
+    std::vector<std::uint32_t> cand;
+    std::array<std::vector<double>, D> cx;
+#pragma omp for schedule(dynamic, 64)
+    for (std::size_t c = 0; c < n_cells; ++c) {
+      const auto members = grid_.members(c);
+      if (members.empty() || members[0] >= n) continue;  // owned members come first
+      cand.clear();
+      for (auto& col : cx) col.clear();
+      const std::array<int, D> home = grid_.coords_of(c);
+      std::array<int, D> at;
+      for (int s = 0; s < (D == 2 ? 9 : 27); ++s) {
+        int rest = s;
+        bool inside = true;
         for (int d = 0; d < D; ++d) {
-          const double dx = p.x[d][i] - p.x[d][j];
-          r2 += dx * dx;
+          at[d] = home[d] + rest % 3 - 1;
+          rest /= 3;
+          inside = inside && at[d] >= 0 && at[d] < grid_.cells_along(d);
         }
-        if (r2 < range2) {
-          if (k < stride_) row[k] = j;
-          ++k;
+        if (!inside) continue;
+        for (const std::uint32_t j : grid_.members(grid_.index_of(at))) {
+          cand.push_back(j);
+          for (int d = 0; d < D; ++d) cx[d].push_back(p.x[d][j]);
         }
+      }
+      const std::size_t n_cand = cand.size();
+      for (const std::uint32_t i : members) {
+        if (i >= n) break;
+        std::uint32_t* out = table_.data() + (i / kLanes) * stride_ * kLanes + i % kLanes;
+        double xi[D];
+        for (int d = 0; d < D; ++d) xi[d] = p.x[d][i];
+        std::size_t k = 0;
+        for (std::size_t q = 0; q < n_cand; ++q) {
+          double r2 = 0.0;
+          for (int d = 0; d < D; ++d) {
+            const double dx = xi[d] - cx[d][q];
+            r2 += dx * dx;
+          }
+          if (r2 < range2 && cand[q] != i) {
+            if (k < stride_) out[k * kLanes] = cand[q];
+            ++k;
+          }
+        }
+        count_[i] = static_cast<std::uint32_t>(k);
+        longest = std::max(longest, k);
       }
     }
-    count_[i] = static_cast<std::uint32_t>(k);
-    longest = std::max(longest, k);
   }
   if (longest <= stride_) return true;
   stride_ = longest + longest / 8 + 4;
   return false;
+}
+
+template <int D>
+void NeighborList<D>::pad_rows() {
+  const std::size_t n = count_.size();
+  const std::size_t n_blocks = block_length_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < n_blocks; ++b) {
+    std::uint32_t longest = 0;
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      const std::size_t i = b * kLanes + k;
+      if (i < n) longest = std::max(longest, count_[i]);
+    }
+    block_length_[b] = longest;
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      const std::size_t i = b * kLanes + k;
+      const std::uint32_t from = i < n ? count_[i] : 0;
+      for (std::uint32_t m = from; m < longest; ++m)
+        table_[(b * stride_ + m) * kLanes + k] = far_index_;
+    }
+  }
+}
+
+template <int D>
+std::vector<std::uint32_t> NeighborList<D>::neighbors_of(std::size_t i) const {
+  std::vector<std::uint32_t> out(count_[i]);
+  for (std::size_t m = 0; m < out.size(); ++m) out[m] = neighbor(i, m);
+  return out;
 }
 
 template <int D>

@@ -4,15 +4,21 @@
 // The list is *full*: every owned particle i lists all partners j (owned or ghost) closer than
 // cutoff + skin, in a fixed order (cells in stencil order, particles in index order). A force
 // loop over it sums each particle's force in that fixed order on a single thread, which is what
-// makes results bitwise identical for any number of threads; it also needs no scatter, so the
-// loop vectorises. The price is that each pair is evaluated twice (see docs/performance.md).
+// makes results bitwise identical for any number of threads, and it needs no scatter of forces
+// to j. The price is that each pair is evaluated twice (see docs/performance.md).
+//
+// Layout: owned particles are taken in blocks of kLanes consecutive indices, and the m-th
+// neighbour of lane k of block b is at table[(b * stride + m) * kLanes + k]. A force loop then
+// handles kLanes particles per SIMD vector, lane k reading particle k's m-th neighbour. Rows
+// shorter than their block's longest are padded with a far-away ghost (far_index()), whose
+// distance fails every cutoff test, so the loop needs no per-lane length mask.
 //
 // The list is rebuilt when any particle has moved more than skin/2 since the last build (so no
 // pair can have come from beyond cutoff + skin into the cutoff), or a particle has left through
 // an open face. A rebuild also removes escaped particles, wraps periodic coordinates, sorts the
 // owned particles in cell order (for cache locality) and makes the ghosts anew.
+#include <array>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "macromd/core/system.hpp"
@@ -20,6 +26,8 @@
 #include "macromd/neighbor/halo.hpp"
 
 namespace macromd {
+
+inline constexpr std::size_t kLanes = 8;
 
 template <int D>
 class NeighborList {
@@ -37,21 +45,29 @@ class NeighborList {
   // Particles removed through open faces by the last rebuild.
   [[nodiscard]] std::int64_t last_removed() const { return last_removed_; }
 
-  // Neighbours of owned particle i: a row of the padded (ELLPACK) table.
-  [[nodiscard]] std::span<const std::uint32_t> of(std::size_t i) const {
-    return {table_.data() + i * stride_, count_[i]};
+  // Number of neighbours of owned particle i, and the m-th of them.
+  [[nodiscard]] std::uint32_t count(std::size_t i) const { return count_[i]; }
+  [[nodiscard]] std::uint32_t neighbor(std::size_t i, std::size_t m) const {
+    return table_[((i / kLanes) * stride_ + m) * kLanes + i % kLanes];
   }
-  [[nodiscard]] const std::uint32_t* table() const { return table_.data(); }
-  [[nodiscard]] const std::uint32_t* counts() const { return count_.data(); }
-  [[nodiscard]] std::size_t stride() const { return stride_; }
+  [[nodiscard]] std::vector<std::uint32_t> neighbors_of(std::size_t i) const;
   [[nodiscard]] std::size_t total_pairs() const;
+
+  // The raw table for force loops (see the layout above).
+  [[nodiscard]] const std::uint32_t* table() const { return table_.data(); }
+  [[nodiscard]] std::size_t stride() const { return stride_; }
+  [[nodiscard]] std::size_t blocks() const { return block_length_.size(); }
+  [[nodiscard]] std::uint32_t block_length(std::size_t b) const { return block_length_[b]; }
+  [[nodiscard]] std::uint32_t far_index() const { return far_index_; }
   [[nodiscard]] const Halo<D>& halo() const { return halo_; }
 
  private:
   [[nodiscard]] bool needs_rebuild(const System<D>& system) const;
+  void define_grid(const System<D>& system);
   void sort_in_cell_order(System<D>& system);
   // Fills the table; returns false (and raises stride_) if a row overflowed.
   bool fill(const System<D>& system);
+  void pad_rows();
 
   double cutoff_ = 0.0;
   double skin_ = 0.3;
@@ -60,8 +76,10 @@ class NeighborList {
   CellGrid<D> grid_;
   Halo<D> halo_;
   std::size_t stride_ = 0;
+  std::uint32_t far_index_ = 0;
   std::vector<std::uint32_t> table_;
   std::vector<std::uint32_t> count_;
+  std::vector<std::uint32_t> block_length_;
   std::array<std::vector<double>, D> x_at_build_;
 };
 
