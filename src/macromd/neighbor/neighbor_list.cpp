@@ -124,8 +124,9 @@ bool NeighborList<D>::fill(const System<D>& system) {
   {
     // Candidates of one cell: the particles of the 3^D cells around it, copied contiguously so
     // that each owned particle of the cell scans them at unit stride.
-    std::vector<std::uint32_t> cand;
+    std::vector<std::uint32_t> cand, selected;
     std::array<std::vector<double>, D> cx;
+    std::vector<double> r2s;
 #pragma omp for schedule(dynamic, 64)
     for (std::size_t c = 0; c < n_cells; ++c) {
       const auto members = grid_.members(c);
@@ -149,23 +150,31 @@ bool NeighborList<D>::fill(const System<D>& system) {
         }
       }
       const std::size_t n_cand = cand.size();
+      r2s.resize(n_cand);
+      selected.resize(n_cand);
       for (const std::uint32_t i : members) {
         if (i >= n) break;
-        std::uint32_t* out = table_.data() + (i / kLanes) * stride_ * kLanes + i % kLanes;
         double xi[D];
         for (int d = 0; d < D; ++d) xi[d] = p.x[d][i];
-        std::size_t k = 0;
+        // Distances first (a loop the compiler vectorises), then a branch-free compaction.
+        double* __restrict r2 = r2s.data();
+#pragma omp simd
         for (std::size_t q = 0; q < n_cand; ++q) {
-          double r2 = 0.0;
+          double sum = 0.0;
           for (int d = 0; d < D; ++d) {
             const double dx = xi[d] - cx[d][q];
-            r2 += dx * dx;
+            sum += dx * dx;
           }
-          if (r2 < range2 && cand[q] != i) {
-            if (k < stride_) out[k * kLanes] = cand[q];
-            ++k;
-          }
+          r2[q] = sum;
         }
+        std::size_t k = 0;
+        for (std::size_t q = 0; q < n_cand; ++q) {
+          selected[k] = cand[q];
+          k += static_cast<std::size_t>(r2[q] < range2) & static_cast<std::size_t>(cand[q] != i);
+        }
+        std::uint32_t* out = table_.data() + (i / kLanes) * stride_ * kLanes + i % kLanes;
+        const std::size_t kept = std::min(k, stride_);
+        for (std::size_t m = 0; m < kept; ++m) out[m * kLanes] = selected[m];
         count_[i] = static_cast<std::uint32_t>(k);
         longest = std::max(longest, k);
       }
