@@ -1,6 +1,7 @@
 // Times macromd on the reference Lennard-Jones liquid of shared/bench/in.lj2d and in.lj3d:
 // same lattice, density, temperature, cutoff, skin and timestep, NVE. Prints one line,
-//   macromd D=<d> N=<n> steps=<s> threads=<t> loop_seconds=<t> atom_steps_per_second=<r> rebuilds=<k>
+//   macromd D=<d> N=<n> steps=<s> threads=<t> loop_seconds=<t> atom_steps_per_second=<r>
+//   rebuilds=<k>
 // which bench/compare_lammps parses. The loop excludes set-up, as LAMMPS's "Loop time" does.
 #include <fmt/format.h>
 #include <omp.h>

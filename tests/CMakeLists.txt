@@ -20,5 +20,9 @@ foreach(folder ${TEST_FOLDERS})
     MACROMD_BINARY="$<TARGET_FILE:macromd_cli>"
     MACROMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(test_${name} macromd_cli)
-  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # One thread per test by default: ctest runs two tests at once on two cores, and spinning
+  # OpenMP threads of two processes on the same cores slow both down tenfold. Tests that need
+  # threads (determinism) set them themselves.
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endforeach()

@@ -3,8 +3,7 @@
 namespace macromd {
 
 template <int D>
-Thermo<D> measure_thermo(const System<D>& system,
-                         const NoDeduce<Columns<D>>& velocity) {
+Thermo<D> measure_thermo(const System<D>& system, const NoDeduce<Columns<D>>& velocity) {
   const auto& p = system.particles;
   const std::size_t n = p.n_local();
   Thermo<D> t;

@@ -1,8 +1,8 @@
 // The `macromd` command line. Errors a user made are printed as `file:line:column: message`
 // and exit with status 2; a run that fails exits with 1.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 

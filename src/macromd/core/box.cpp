@@ -24,8 +24,9 @@ template <int D>
 void validate(const Box<D>& box) {
   for (int d = 0; d < D; ++d) {
     if (!std::isfinite(box.lo[d]) || !std::isfinite(box.hi[d]) || !(box.lo[d] < box.hi[d]))
-      throw InputError(fmt::format("box extent along {} is [{}, {}]: it must be finite with lo < hi",
-                                   kAxisName[d], box.lo[d], box.hi[d]));
+      throw InputError(
+          fmt::format("box extent along {} is [{}, {}]: it must be finite with lo < hi",
+                      kAxisName[d], box.lo[d], box.hi[d]));
   }
 }
 

@@ -23,8 +23,8 @@ void compact_column(std::vector<T>& column, std::span<const char> remove) {
 }  // namespace
 
 template <int D>
-void Particles<D>::add(const Vec<D>& r, const Vec<D>& u, int species_index,
-                       std::int64_t global_id, int group_index) {
+void Particles<D>::add(const Vec<D>& r, const Vec<D>& u, int species_index, std::int64_t global_id,
+                       int group_index) {
   assert(n_ghost() == 0);
   for (int d = 0; d < D; ++d) {
     x[d].push_back(r[d]);

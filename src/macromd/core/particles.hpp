@@ -19,7 +19,7 @@ namespace macromd {
 // Number of independent components of a symmetric D x D tensor (the per-particle virial):
 // 2D: xx, yy, xy; 3D: xx, yy, zz, xy, xz, yz.
 template <int D>
-inline constexpr int kSymComponents = D * (D + 1) / 2;
+inline constexpr int kSymComponents = D*(D + 1) / 2;
 
 // D columns of doubles, one per axis (positions, velocities, forces of many particles). Taken
 // by functions as NoDeduce<Columns<D>> because std::array's size is not an int, so D must be

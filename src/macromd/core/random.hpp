@@ -2,10 +2,10 @@
 // Counter-based random numbers (Random123 Philox-4x64): a draw is a pure function of
 // (seed, purpose, particle id, step), so it does not depend on the order particles are
 // visited, the number of threads or the number of MPI ranks.
-#include <Random123/boxmuller.hpp>
 #include <Random123/philox.h>
-#include <Random123/uniform.hpp>
 
+#include <Random123/boxmuller.hpp>
+#include <Random123/uniform.hpp>
 #include <array>
 #include <cstdint>
 

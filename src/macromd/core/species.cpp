@@ -43,8 +43,7 @@ void PairTable::set(int a, int b, const PairParams& p) {
   const int n = size();
   if (a < 0 || b < 0 || a >= n || b >= n)
     throw InputError(fmt::format("pair ({}, {}) names a species that does not exist", a, b));
-  const std::string owner =
-      fmt::format("pair '{}'-'{}'", species_[a].name, species_[b].name);
+  const std::string owner = fmt::format("pair '{}'-'{}'", species_[a].name, species_[b].name);
   require_positive(p.epsilon, "epsilon", owner);
   require_positive(p.sigma, "sigma", owner);
   require_positive(p.cutoff, "cutoff", owner);

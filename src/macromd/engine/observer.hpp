@@ -25,9 +25,7 @@ class Observer {
   virtual ~Observer() = default;
 
   // Due at every multiple of the interval; an interval of 0 means never (but the final step).
-  [[nodiscard]] bool due(std::int64_t step) const {
-    return interval_ > 0 && step % interval_ == 0;
-  }
+  [[nodiscard]] bool due(std::int64_t step) const { return interval_ > 0 && step % interval_ == 0; }
   [[nodiscard]] std::int64_t interval() const { return interval_; }
 
   // Called on due steps with per-particle energies and virials tallied.

@@ -43,9 +43,9 @@ void validate_setup(const System<D>& system, const EngineSettings& settings) {
                           kAxisName[d], half),
               {}, "make the box larger or the cutoff shorter");
     if (pairs.max_cutoff() + settings.skin > system.box.length(d))
-      throw InputError(fmt::format("cutoff + skin ({}) exceeds the periodic box length along {} ({})",
-                                   pairs.max_cutoff() + settings.skin, kAxisName[d],
-                                   system.box.length(d)));
+      throw InputError(
+          fmt::format("cutoff + skin ({}) exceeds the periodic box length along {} ({})",
+                      pairs.max_cutoff() + settings.skin, kAxisName[d], system.box.length(d)));
   }
 
   if (system.groups.empty()) throw InputError("the system has no group");
@@ -59,9 +59,8 @@ void validate_setup(const System<D>& system, const EngineSettings& settings) {
                                    p.id[i], p.group[i], system.groups.size()));
     for (int d = 0; d < D; ++d) {
       const double xd = p.x[d][i];
-      const bool inside = system.box.periodic(d)
-                              ? xd >= system.box.lo[d] && xd < system.box.hi[d]
-                              : xd >= system.box.lo[d] && xd <= system.box.hi[d];
+      const bool inside = system.box.periodic(d) ? xd >= system.box.lo[d] && xd < system.box.hi[d]
+                                                 : xd >= system.box.lo[d] && xd <= system.box.hi[d];
       if (!inside || !std::isfinite(p.v[d][i]))
         throw InputError(fmt::format(
             "particle {} (species '{}') is outside the box at start: {} = {} is not in [{}, {}{}",
@@ -133,8 +132,8 @@ void Simulation<D>::run(std::int64_t steps) {
   if (!ready_) setup();
   const std::int64_t last = system_.step + steps;
   while (system_.step < last) {
-    integrator_.advance(system_);                 // kick with F(n), drift to n+1, reflect
-    neighbors_.update_if_needed(system_);         // Verlet list with skin; ghosts follow
+    integrator_.advance(system_);          // kick with F(n), drift to n+1, reflect
+    neighbors_.update_if_needed(system_);  // Verlet list with skin; ghosts follow
     const bool observe = any_observer_due(system_.step);
     forces_.compute(system_, neighbors_, observe);  // F(n+1)
     if (observe) notify(last);

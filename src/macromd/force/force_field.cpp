@@ -5,8 +5,7 @@
 namespace macromd {
 
 template <int D>
-void ForceField<D>::compute(System<D>& system, const NeighborList<D>& neighbors,
-                            bool tally) const {
+void ForceField<D>::compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const {
   auto& p = system.particles;
   p.resize_owned_columns();
   for (auto& c : p.f) std::fill(c.begin(), c.end(), 0.0);

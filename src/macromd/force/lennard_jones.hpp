@@ -1,18 +1,15 @@
 #pragma once
 // Lennard-Jones 12/6 (paper Eq. 26), truncated at rc and shifted so that E(rc) = 0:
-//   E(r)   = 4 eps [(sigma/r)^12 - (sigma/r)^6] - E_shift,  E_shift = 4 eps [(sigma/rc)^12 - (sigma/rc)^6]
-//   F(r)/r = 24 eps / r^2 [2 (sigma/r)^12 - (sigma/r)^6]    (force on i along r_i - r_j, over r)
+//   E(r)   = 4 eps [(sigma/r)^12 - (sigma/r)^6] - E_shift,  E_shift = 4 eps [(sigma/rc)^12 -
+//   (sigma/rc)^6] F(r)/r = 24 eps / r^2 [2 (sigma/r)^12 - (sigma/r)^6]    (force on i along r_i -
+//   r_j, over r)
 // The shift makes the energy continuous at rc without changing any force (the force itself
 // still jumps at rc, as in LAMMPS `pair lj/cut` with `pair_modify shift yes`).
 // Reduced units: energy in epsilon of the reference species, length in its sigma.
 #include "macromd/core/species.hpp"
+#include "macromd/force/pair_term.hpp"
 
 namespace macromd {
-
-struct PairTerm {
-  double force_over_r;
-  double energy;
-};
 
 struct LennardJones {
   struct Pair {

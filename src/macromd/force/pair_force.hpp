@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "macromd/force/force_term.hpp"
+#include "macromd/force/pair_term.hpp"
 
 namespace macromd {
 

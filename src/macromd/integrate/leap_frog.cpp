@@ -24,8 +24,7 @@ bool all_free(const System<D>& system) {
 // Applies `kick_scale` * F/m dt to v for free particles, the rule of the group otherwise, and
 // writes the result to `out` (which may alias v).
 template <int D>
-void kick(const System<D>& system, double dt, double kick_scale,
-          NoDeduce<Columns<D>>& out) {
+void kick(const System<D>& system, double dt, double kick_scale, NoDeduce<Columns<D>>& out) {
   const auto& p = system.particles;
   const std::size_t n = p.n_local();
   const std::vector<double> inv_mass = inverse_masses(system);

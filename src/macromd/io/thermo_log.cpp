@@ -36,9 +36,9 @@ std::string ThermoLog<D>::csv_header() {
 
 template <int D>
 std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
-  std::string r = fmt::format("{},{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}", t.step,
-                              t.time, t.n, t.temperature, t.kinetic_energy, t.potential_energy,
-                              t.total_energy, t.pressure);
+  std::string r =
+      fmt::format("{},{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}", t.step, t.time, t.n,
+                  t.temperature, t.kinetic_energy, t.potential_energy, t.total_energy, t.pressure);
   for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", t.momentum[d]);
   r += fmt::format(",{},{}", t.lost, t.neighbor_rebuilds);
   return r;

@@ -60,7 +60,8 @@ void CellGrid<D>::bin(const std::array<std::vector<double>, D>& x, std::size_t n
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   members_.resize(n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) members_[fill[cell_index_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    members_[fill[cell_index_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 template class CellGrid<2>;

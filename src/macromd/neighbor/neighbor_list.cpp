@@ -1,10 +1,11 @@
 #include "macromd/neighbor/neighbor_list.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
-
-#include <fmt/format.h>
 
 #include "macromd/core/boundary_rules.hpp"
 #include "macromd/core/error.hpp"
@@ -29,27 +30,48 @@ void require_finite_positions(const System<D>& system) {
 }  // namespace
 
 template <int D>
-bool NeighborList<D>::needs_rebuild(const System<D>& system) const {
+double NeighborList<D>::max_displacement2(const System<D>& system) const {
   const auto& p = system.particles;
   const std::size_t n = p.n_local();
-  if (x_at_build_[0].size() != n) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
-  bool moved_too_far = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved_too_far)
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst)
   for (std::size_t i = 0; i < n; ++i) {
     double r2 = 0.0;
     for (int d = 0; d < D; ++d) {
       const double dx = p.x[d][i] - x_at_build_[d][i];
       r2 += dx * dx;
     }
-    moved_too_far = moved_too_far || !(r2 <= limit2);  // a NaN also forces a rebuild
+    // A NaN must not hide behind max(): report it as infinitely far.
+    worst = std::max(worst, r2 == r2 ? r2 : std::numeric_limits<double>::infinity());
   }
-  return moved_too_far || any_escaped(system);
+  return worst;
+}
+
+template <int D>
+void NeighborList<D>::require_no_missed_pairs(const System<D>& system) const {
+  // Checked every step, the displacement since the build first exceeds skin/2; if it already
+  // exceeds the whole skin, one step moved a particle by more than skin/2 and pairs may have
+  // been missed: the state can no longer be trusted.
+  const auto& p = system.particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += std::pow(p.x[d][i] - x_at_build_[d][i], 2);
+    if (!(r2 <= skin_ * skin_))
+      throw RunError(fmt::format(
+          "the run went unstable at step {}: particle {} moved {:.4g} in one step, more than "
+          "half the neighbour skin ({}) (reduce the timestep, or check for overlapping "
+          "particles or a tool moving too fast)",
+          system.step, p.id[i], std::sqrt(r2), 0.5 * skin_));
+  }
 }
 
 template <int D>
 bool NeighborList<D>::update_if_needed(System<D>& system) {
-  if (needs_rebuild(system)) {
+  const std::size_t n = system.particles.n_local();
+  const bool same_particles = x_at_build_[0].size() == n;
+  const double moved2 = same_particles ? max_displacement2(system) : 0.0;
+  if (moved2 > skin_ * skin_) require_no_missed_pairs(system);
+  if (!same_particles || moved2 > 0.25 * skin_ * skin_ || any_escaped(system)) {
     rebuild(system);
     return true;
   }

@@ -15,8 +15,10 @@
 //
 // The list is rebuilt when any particle has moved more than skin/2 since the last build (so no
 // pair can have come from beyond cutoff + skin into the cutoff), or a particle has left through
-// an open face. A rebuild also removes escaped particles, wraps periodic coordinates, sorts the
-// owned particles in cell order (for cache locality) and makes the ghosts anew.
+// an open face. A particle that moved more than the whole skin did so in a single step, and
+// the run stops as unstable (RunError) rather than go on with missed pairs. A rebuild also removes
+// escaped particles, wraps periodic coordinates, sorts the owned particles in cell order (for cache
+// locality) and makes the ghosts anew.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -62,7 +64,8 @@ class NeighborList {
   [[nodiscard]] const Halo<D>& halo() const { return halo_; }
 
  private:
-  [[nodiscard]] bool needs_rebuild(const System<D>& system) const;
+  [[nodiscard]] double max_displacement2(const System<D>& system) const;
+  void require_no_missed_pairs(const System<D>& system) const;
   void define_grid(const System<D>& system);
   void sort_in_cell_order(System<D>& system);
   // Fills the table; returns false (and raises stride_) if a row overflowed.

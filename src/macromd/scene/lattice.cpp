@@ -54,16 +54,15 @@ int basis_size(LatticeKind kind) { return static_cast<int>(basis(kind).size()); 
 template <int D>
 Lattice<D> Lattice<D>::with_density(LatticeKind kind, double density) {
   if (!exists_in(kind, D))
-    throw InputError(fmt::format("lattice '{}' does not exist in {}D", to_string(kind), D),
-                     {}, D == 2 ? "use hex or square" : "use fcc, bcc or sc");
+    throw InputError(fmt::format("lattice '{}' does not exist in {}D", to_string(kind), D), {},
+                     D == 2 ? "use hex or square" : "use fcc, bcc or sc");
   if (!(density > 0.0) || !std::isfinite(density))
     throw InputError(fmt::format("lattice density must be positive, got {}", density));
   Lattice l;
   l.kind = kind;
   // Cell volume = basis / density; the hex cell is a x a sqrt3.
   const double volume = basis_size(kind) / density;
-  l.a = kind == LatticeKind::kHex ? std::sqrt(volume / std::sqrt(3.0))
-                                  : std::pow(volume, 1.0 / D);
+  l.a = kind == LatticeKind::kHex ? std::sqrt(volume / std::sqrt(3.0)) : std::pow(volume, 1.0 / D);
   return l;
 }
 

@@ -26,8 +26,8 @@ void assign_temperature(System<D>& system, double temperature, std::uint64_t see
   double mass = 0.0;
   for (const std::size_t i : chosen) {
     const double m = system.pairs.mass(p.species[i]);
-    const auto g = random.normal(static_cast<std::uint64_t>(p.id[i]), 0,
-                                 RandomPurpose::kInitialVelocity);
+    const auto g =
+        random.normal(static_cast<std::uint64_t>(p.id[i]), 0, RandomPurpose::kInitialVelocity);
     for (int d = 0; d < D; ++d) {
       p.v[d][i] = std::sqrt(temperature / m) * g[d];
       momentum[d] += m * p.v[d][i];
