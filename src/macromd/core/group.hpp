@@ -3,7 +3,8 @@
 //   free      - Newton's equations (leap-frog);
 //   fixed     - never moves (a holder, a base); its velocity is zero;
 //   kinematic - moves with a prescribed velocity whatever the forces (a tool), between an
-//               optional start and stop time; at rest outside that window.
+//               optional start and stop time; at rest outside that window, or in a stage
+//               that holds tools still.
 #include <limits>
 #include <string>
 
@@ -20,10 +21,11 @@ struct Group {
   Vec<D> velocity{};  // kinematic only
   double start_time = 0.0;
   double stop_time = std::numeric_limits<double>::infinity();
+  bool moving = true;  // a stage may hold tools still
 
   // Velocity a kinematic group has at simulated time t.
   [[nodiscard]] Vec<D> velocity_at(double t) const {
-    return (t >= start_time && t < stop_time) ? velocity : Vec<D>{};
+    return (moving && t >= start_time && t < stop_time) ? velocity : Vec<D>{};
   }
 };
 

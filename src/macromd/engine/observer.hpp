@@ -28,7 +28,11 @@ class Observer {
   [[nodiscard]] bool due(std::int64_t step) const { return interval_ > 0 && step % interval_ == 0; }
   [[nodiscard]] std::int64_t interval() const { return interval_; }
 
-  // Called on due steps with per-particle energies and virials tallied.
+  // Whether observe() reads energies, virials or velocities; if not (a progress display), a due
+  // step costs no tally.
+  [[nodiscard]] virtual bool needs_state() const { return true; }
+  // Called on due steps; when needs_state(), per-particle energies and virials are tallied and
+  // info.velocity holds whole-step velocities.
   virtual void observe(const System<D>& system, const StepInfo<D>& info) = 0;
   // Called once when the run is over (or stops on an error): complete and rename files.
   virtual void finish(const System<D>&) {}

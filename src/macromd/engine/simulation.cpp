@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "macromd/core/error.hpp"
+#include "macromd/integrate/velocity_rescale.hpp"
 
 namespace macromd {
 
@@ -94,10 +95,14 @@ void validate_start_distances(const System<D>& system, const NeighborList<D>& ne
 }
 
 template <int D>
-bool Simulation<D>::any_observer_due(std::int64_t step) const {
-  for (const auto& o : observers_)
-    if (o->due(step)) return true;
-  return false;
+Simulation<D>::Due Simulation<D>::due_at(std::int64_t step) const {
+  Due due;
+  for (const auto& o : observers_) {
+    if (!o->due(step)) continue;
+    due.any = true;
+    due.state = due.state || o->needs_state();
+  }
+  return due;
 }
 
 template <int D>
@@ -108,8 +113,8 @@ std::array<std::vector<double>, D> Simulation<D>::whole_step_velocities() const 
 }
 
 template <int D>
-void Simulation<D>::notify(std::int64_t last_step) {
-  integrator_.whole_step_velocities(system_, velocity_scratch_);
+void Simulation<D>::notify(std::int64_t last_step, bool with_state) {
+  if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
   StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step};
   for (const auto& o : observers_)
     if (o->due(system_.step)) o->observe(system_, info);
@@ -120,10 +125,10 @@ void Simulation<D>::setup() {
   validate_setup(system_, settings_);
   neighbors_.rebuild(system_);
   validate_start_distances(system_, neighbors_, settings_);
-  const bool observe = any_observer_due(system_.step);
-  forces_.compute(system_, neighbors_, observe);
+  const Due due = due_at(system_.step);
+  forces_.compute(system_, neighbors_, due.state);
   integrator_.start_from_whole_step(system_);
-  if (observe) notify(system_.step);
+  if (due.any) notify(system_.step, due.state);
   ready_ = true;
 }
 
@@ -134,10 +139,21 @@ void Simulation<D>::run(std::int64_t steps) {
   while (system_.step < last) {
     integrator_.advance(system_);          // kick with F(n), drift to n+1, reflect
     neighbors_.update_if_needed(system_);  // Verlet list with skin; ghosts follow
-    const bool observe = any_observer_due(system_.step);
-    forces_.compute(system_, neighbors_, observe);  // F(n+1)
-    if (observe) notify(last);
+    const Due due = due_at(system_.step);
+    forces_.compute(system_, neighbors_, due.state);  // F(n+1); energies if observed
+    if (due.any) notify(last, due.state);
   }
+}
+
+template <int D>
+void Simulation<D>::set_thermostat(double temperature, std::int64_t every) {
+  thermostat_temperature_ = temperature;
+  thermostat_every_ = every;
+}
+
+template <int D>
+void Simulation<D>::set_tools_move(bool move) {
+  for (auto& g : system_.groups) g.moving = move;
 }
 
 template <int D>

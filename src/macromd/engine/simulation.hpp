@@ -38,6 +38,11 @@ class Simulation {
   // Lets every observer complete its files.
   void finish();
 
+  // Stage controls. A thermostat rescales the free particles to `temperature` every `every`
+  // steps (every = 0 switches it off); tools_move holds kinematic groups still when false.
+  void set_thermostat(double temperature, std::int64_t every);
+  void set_tools_move(bool move);
+
   [[nodiscard]] const System<D>& system() const { return system_; }
   [[nodiscard]] System<D>& mutable_system() { return system_; }
   [[nodiscard]] const NeighborList<D>& neighbors() const { return neighbors_; }
@@ -46,8 +51,12 @@ class Simulation {
   [[nodiscard]] std::array<std::vector<double>, D> whole_step_velocities() const;
 
  private:
-  [[nodiscard]] bool any_observer_due(std::int64_t step) const;
-  void notify(std::int64_t last_step);
+  struct Due {
+    bool any = false;    // some observer is due
+    bool state = false;  // and one of them needs energies and velocities
+  };
+  [[nodiscard]] Due due_at(std::int64_t step) const;
+  void notify(std::int64_t last_step, bool with_state);
 
   System<D> system_;
   ForceField<D> forces_;
@@ -57,6 +66,8 @@ class Simulation {
   std::vector<std::unique_ptr<Observer<D>>> observers_;
   std::array<std::vector<double>, D> velocity_scratch_;
   bool ready_ = false;
+  double thermostat_temperature_ = 0.0;
+  std::int64_t thermostat_every_ = 0;
 };
 
 // The checks setup() makes before any work, exposed for `macromd check`.

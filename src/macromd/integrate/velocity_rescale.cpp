@@ -1,0 +1,39 @@
+#include "macromd/integrate/velocity_rescale.hpp"
+
+#include <cmath>
+
+namespace macromd {
+
+template <int D>
+void rescale_velocities(System<D>& system, double target_temperature) {
+  auto& p = system.particles;
+  const std::size_t n = p.n_local();
+  Vec<D> momentum{};
+  double mass = 0.0, kinetic = 0.0;
+  std::int64_t n_free = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (system.groups[p.group[i]].motion != Motion::kFree) continue;
+    const double m = system.pairs.mass(p.species[i]);
+    for (int d = 0; d < D; ++d) {
+      momentum[d] += m * p.v[d][i];
+      kinetic += 0.5 * m * p.v[d][i] * p.v[d][i];
+    }
+    mass += m;
+    ++n_free;
+  }
+  if (n_free < 2) return;
+  const double thermal = kinetic - 0.5 * dot(momentum, momentum) / mass;
+  if (!(thermal > 0.0)) return;
+  const double dof = static_cast<double>(D * n_free - D);
+  const double scale = std::sqrt(target_temperature * dof / (2.0 * thermal));
+  const Vec<D> v_com = momentum * (1.0 / mass);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (system.groups[p.group[i]].motion != Motion::kFree) continue;
+    for (int d = 0; d < D; ++d) p.v[d][i] = v_com[d] + scale * (p.v[d][i] - v_com[d]);
+  }
+}
+
+template void rescale_velocities<2>(System<2>&, double);
+template void rescale_velocities<3>(System<3>&, double);
+
+}  // namespace macromd

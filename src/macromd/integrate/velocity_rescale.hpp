@@ -1,0 +1,14 @@
+#pragma once
+// Velocity rescaling, the simplest thermostat, for preparation stages: the thermal part of the
+// free particles' velocities (relative to their centre of mass) is scaled so that their
+// temperature, 2 K_th / (D N - D), equals the target. It acts on leap-frog's half-step
+// velocities, which is the usual approximation; sums run serially in index order, so the result
+// does not depend on the thread count.
+#include "macromd/core/system.hpp"
+
+namespace macromd {
+
+template <int D>
+void rescale_velocities(System<D>& system, double target_temperature);
+
+}  // namespace macromd
