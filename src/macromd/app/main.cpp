@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "macromd/app/commands.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/lennard_jones.hpp"
@@ -44,6 +45,36 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fmt::format("macromd {} ({})", kVersion, kGitCommit));
   app.require_subcommand(1);
 
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+
+  RunOptions run;
+  run.command_line = command_line;
+  CLI::App* run_cmd = app.add_subcommand("run", "run a scenario into a run directory");
+  CommonOptions check;
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "validate a scenario and report what a run would be");
+  CommonOptions init;
+  std::string init_out;
+  CLI::App* init_cmd =
+      app.add_subcommand("init", "write a scenario's initial configuration (extended XYZ)");
+  for (auto [cmd, opts] : {std::pair{run_cmd, static_cast<CommonOptions*>(&run)},
+                           std::pair{check_cmd, &check}, std::pair{init_cmd, &init}}) {
+    cmd->add_option("scenario", opts->scenario, "scenario file (TOML, see docs/scenario.md)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--set", opts->sets,
+                    "override a scenario key, e.g. --set body.tool.velocity=[0,-0.5] (repeatable)")
+        ->take_all()
+        ->allow_extra_args(false);
+    cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")
+        ->check(CLI::Range(1, 4096));
+  }
+  run_cmd->add_option("--out", run.out, "run directory (default runs/<simulation.name>)");
+  run_cmd->add_flag("--force", run.force, "replace an existing run directory");
+  run_cmd->add_flag("--quiet", run.quiet, "print nothing but errors");
+  init_cmd->add_option("--out", init_out, "output file (.extxyz)")->required();
+
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
@@ -54,13 +85,21 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    if (*run_cmd) return run_command(run);
+    if (*check_cmd) return check_command(check);
+    if (*init_cmd) return init_command(init, init_out);
     if (*demo) return run_demo(cells, steps, interval);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   } catch (const InputError& e) {
+    std::cout.flush();
+    std::fflush(stdout);
     std::cerr << "error: " << e.formatted() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    std::cout.flush();
+    std::fflush(stdout);
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }

@@ -24,9 +24,13 @@ class Observer {
   explicit Observer(std::int64_t interval) : interval_(interval) {}
   virtual ~Observer() = default;
 
-  // Due at every multiple of the interval; an interval of 0 means never (but the final step).
-  [[nodiscard]] bool due(std::int64_t step) const { return interval_ > 0 && step % interval_ == 0; }
+  // Due at every multiple of the interval (0: never) and at the final step, if one is set.
+  [[nodiscard]] bool due(std::int64_t step) const {
+    return (interval_ > 0 && step % interval_ == 0) || step == final_step_;
+  }
   [[nodiscard]] std::int64_t interval() const { return interval_; }
+  // Makes the last step of the whole run due too, whatever the interval.
+  void set_final_step(std::int64_t step) { final_step_ = step; }
 
   // Whether observe() reads energies, virials or velocities; if not (a progress display), a due
   // step costs no tally.
@@ -39,6 +43,7 @@ class Observer {
 
  private:
   std::int64_t interval_;
+  std::int64_t final_step_ = -1;
 };
 
 }  // namespace macromd

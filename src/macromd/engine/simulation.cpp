@@ -121,13 +121,22 @@ void Simulation<D>::notify(std::int64_t last_step, bool with_state) {
 }
 
 template <int D>
-void Simulation<D>::setup() {
+void Simulation<D>::prepare() {
+  if (prepared_) return;
   validate_setup(system_, settings_);
+  integrator_.set_clock_origin(system_.step, system_.time);
   neighbors_.rebuild(system_);
   validate_start_distances(system_, neighbors_, settings_);
-  const Due due = due_at(system_.step);
-  forces_.compute(system_, neighbors_, due.state);
+  forces_.compute(system_, neighbors_, true);  // tallied: step 0 may be observed
   integrator_.start_from_whole_step(system_);
+  prepared_ = true;
+}
+
+template <int D>
+void Simulation<D>::setup() {
+  if (ready_) return;
+  prepare();
+  const Due due = due_at(system_.step);
   if (due.any) notify(system_.step, due.state);
   ready_ = true;
 }

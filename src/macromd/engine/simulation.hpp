@@ -30,8 +30,11 @@ class Simulation {
   void add_observer(std::unique_ptr<Observer<D>> observer);
 
   // Validates the set-up (throws InputError naming what is wrong), builds the neighbour list,
-  // computes F(0), turns the initial whole-step velocities into leap-frog's v(-1/2), and lets
-  // due observers see step 0. Called once, before the first run().
+  // computes F(0) and turns the initial whole-step velocities into leap-frog's v(-1/2). Lets a
+  // caller find every input error before it creates any output.
+  void prepare();
+  // prepare() if not done yet, then lets due observers see step 0. Called once, before the
+  // first run() (which calls it if needed).
   void setup();
   // Advances `steps` steps. May be called again (stages); observers keep their intervals.
   void run(std::int64_t steps);
@@ -65,6 +68,7 @@ class Simulation {
   LeapFrog<D> integrator_;
   std::vector<std::unique_ptr<Observer<D>>> observers_;
   std::array<std::vector<double>, D> velocity_scratch_;
+  bool prepared_ = false;
   bool ready_ = false;
   double thermostat_temperature_ = 0.0;
   std::int64_t thermostat_every_ = 0;

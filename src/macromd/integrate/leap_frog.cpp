@@ -78,7 +78,7 @@ void LeapFrog<D>::advance(System<D>& system) const {
   }
   reflect_at_walls(system);
   ++system.step;
-  system.time += dt_;
+  system.time = origin_time_ + static_cast<double>(system.step - origin_step_) * dt_;
 }
 
 template <int D>

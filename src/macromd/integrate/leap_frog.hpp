@@ -9,6 +9,7 @@
 // Group motion rules are applied in the same pass: fixed particles keep v = 0 and do not move,
 // kinematic ones move with their group's prescribed velocity whatever the force.
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "macromd/core/system.hpp"
@@ -21,7 +22,12 @@ class LeapFrog {
   explicit LeapFrog(double dt) : dt_(dt) {}
 
   [[nodiscard]] double dt() const { return dt_; }
-  void set_dt(double dt) { dt_ = dt; }
+  // The clock is time = origin_time + (step - origin_step) dt, not a running sum, so that it
+  // carries no accumulated round-off; a new timestep starts a new origin.
+  void set_clock_origin(std::int64_t step, double time) {
+    origin_step_ = step;
+    origin_time_ = time;
+  }
 
   // One kick and drift with the current forces F(n); then reflecting faces act, and the clock
   // moves to step n+1.
@@ -37,6 +43,8 @@ class LeapFrog {
 
  private:
   double dt_;
+  std::int64_t origin_step_ = 0;
+  double origin_time_ = 0.0;
 };
 
 }  // namespace macromd

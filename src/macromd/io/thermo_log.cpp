@@ -55,6 +55,7 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
       throw RunError(fmt::format("cannot write {}.part: {}", csv_path_, std::strerror(errno)));
   }
   if (table_) {
+    *table_ << line_prefix_;
     if (rows_printed_ % 40 == 0)
       *table_ << fmt::format("{:>10} {:>10} {:>9} {:>12} {:>13} {:>13} {:>13} {:>11}\n", "step",
                              "time", "N", "temperature", "kinetic", "potential", "total",
@@ -63,6 +64,7 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
         "{:>10} {:>10.4f} {:>9} {:>12.6f} {:>13.8f} {:>13.8f} {:>13.8f} {:>11.5f}\n", t.step,
         t.time, t.n, t.temperature, t.kinetic_energy, t.potential_energy, t.total_energy,
         t.pressure);
+    table_->flush();
     ++rows_printed_;
   }
 }

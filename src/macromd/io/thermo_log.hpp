@@ -28,6 +28,8 @@ class ThermoLog final : public Observer<D> {
   void finish(const System<D>& system) override;
 
   [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
+  // Printed before each table line (e.g. to clear a live progress line).
+  void set_table_line_prefix(std::string prefix) { line_prefix_ = std::move(prefix); }
   [[nodiscard]] static std::string csv_header();
   [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
 
@@ -36,6 +38,7 @@ class ThermoLog final : public Observer<D> {
   std::FILE* csv_ = nullptr;
   std::ostream* table_;
   std::int64_t rows_printed_ = 0;
+  std::string line_prefix_;
   std::vector<Thermo<D>> history_;
 };
 

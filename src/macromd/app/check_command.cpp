@@ -1,0 +1,91 @@
+// `macromd check`: validates a scenario without running it, and says what a run would be:
+// particles per body, the box, the pair table, the memory the engine holds, and the time per
+// step measured on a short trial run of the real system.
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <chrono>
+
+#include "macromd/app/commands.hpp"
+#include "macromd/app/progress.hpp"
+#include "macromd/app/scenario_loading.hpp"
+#include "macromd/engine/build_model.hpp"
+
+namespace macromd {
+namespace {
+
+template <int D>
+std::size_t engine_bytes(const Simulation<D>& sim) {
+  const auto& p = sim.system().particles;
+  const auto& list = sim.neighbors();
+  const std::size_t all = p.size(), owned = p.n_local();
+  // Per particle and ghost: x, v, species, id, group; per owned: f, pe, virial, x at build.
+  std::size_t bytes = all * (2 * D * sizeof(double) + sizeof(int) * 2 + sizeof(std::int64_t));
+  bytes += owned * ((2 * D + 1 + kSymComponents<D>)*sizeof(double) + sizeof(std::uint32_t));
+  bytes += list.blocks() * list.stride() * kLanes * sizeof(std::uint32_t);
+  return bytes;
+}
+
+template <int D>
+int check_scenario(const Scenario& scenario) {
+  Model<D> model = build_model<D>(scenario);
+  const System<D>& system = model.system;
+  fmt::print("scenario {} ('{}'): {}D, seed {}, timestep {}\n", scenario.file,
+             scenario.simulation.name, D, scenario.simulation.seed, scenario.simulation.timestep);
+  std::string lo, hi, boundary;
+  for (int d = 0; d < D; ++d) {
+    lo += fmt::format("{}{}", d ? ", " : "", system.box.lo[d]);
+    hi += fmt::format("{}{}", d ? ", " : "", system.box.hi[d]);
+    boundary +=
+        fmt::format("{}{} {}", d ? ", " : "", kAxisName[d], to_string(system.box.boundary[d]));
+  }
+  fmt::print("box: [{}] to [{}] ({})\n", lo, hi, boundary);
+  fmt::print("bodies:\n");
+  std::size_t total = 0;
+  for (const BodyReport& b : model.bodies) {
+    fmt::print("  {:<20} {:<6} {:>10} particles\n", b.name, b.role, b.particles);
+    total += b.particles;
+  }
+  fmt::print("  {:<27} {:>10} particles\n", "total", total);
+  fmt::print("pair table:\n  {:<12} {:<12} {:>10} {:>10} {:>10}\n", "species", "species", "epsilon",
+             "sigma", "cutoff");
+  const PairTable& pairs = system.pairs;
+  for (int a = 0; a < pairs.size(); ++a)
+    for (int b = a; b < pairs.size(); ++b)
+      fmt::print("  {:<12} {:<12} {:>10.6g} {:>10.6g} {:>10.6g}\n", pairs.species()[a].name,
+                 pairs.species()[b].name, pairs(a, b).epsilon, pairs(a, b).sigma,
+                 pairs(a, b).cutoff);
+  fmt::print("stages:\n");
+  for (const StageSection& s : scenario.stages)
+    fmt::print("  {:<20} {:>10} steps ({:.6g} tau){}{}\n", s.name, s.steps,
+               s.steps * scenario.simulation.timestep, s.tools_move ? "" : ", tools held",
+               s.thermostat_every > 0 ? fmt::format(", thermostat T = {} every {}",
+                                                    s.thermostat_temperature, s.thermostat_every)
+                                      : "");
+
+  Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
+  sim.prepare();
+  const std::size_t bytes = engine_bytes(sim);
+  fmt::print("memory: {:.1f} MB in the engine ({} ghosts, {} neighbour slots per particle)\n",
+             bytes / 1e6, sim.system().particles.n_ghost(), sim.neighbors().stride());
+  const std::int64_t trial =
+      std::min<std::int64_t>(20, std::max<std::int64_t>(scenario.total_steps(), 1));
+  const auto start = std::chrono::steady_clock::now();
+  sim.run(trial);
+  const double per_step =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / trial;
+  fmt::print("time per step: {:.3g} ms (measured over {} steps on {} thread(s)); whole run ~{}\n",
+             per_step * 1e3, trial, omp_get_max_threads(),
+             format_duration(per_step * scenario.total_steps()));
+  fmt::print("ok\n");
+  return 0;
+}
+
+}  // namespace
+
+int check_command(const CommonOptions& options) {
+  const Scenario scenario = load_with_overrides(options);
+  return with_dimension(scenario, [&]<int D>() { return check_scenario<D>(scenario); });
+}
+
+}  // namespace macromd

@@ -1,0 +1,59 @@
+#include "macromd/app/manifest.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "macromd/io/atomic_file.hpp"
+#include "macromd/version.hpp"
+
+namespace macromd {
+
+std::string manifest_json(const Manifest& m) {
+  const nlohmann::ordered_json j = {
+      {"program", "macromd"},
+      {"version", kVersion},
+      {"git_commit", kGitCommit},
+      {"command_line", m.command_line},
+      {"scenario", m.scenario_file},
+      {"name", m.name},
+      {"dimension", m.dimension},
+      {"seed", m.seed},
+      {"threads", m.threads},
+      {"host", m.host},
+      {"start_time", m.start_time},
+      {"end_time", m.end_time},
+      {"particles", m.particles},
+      {"steps", m.steps},
+      {"planned_steps", m.planned_steps},
+      {"wall_seconds", m.wall_seconds},
+      {"atom_steps_per_second", m.atom_steps_per_second},
+      {"neighbor_rebuilds", m.neighbor_rebuilds},
+      {"lost_particles", m.lost},
+      {"status", m.status},
+      {"error", m.error},
+      {"exit_status", m.exit_status},
+  };
+  return j.dump(2) + "\n";
+}
+
+void write_manifest(const std::string& path, const Manifest& m) {
+  write_file_atomically(path, manifest_json(m));
+}
+
+std::string utc_now_iso8601() {
+  const auto now = std::chrono::system_clock::now();
+  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}",
+                     fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
+}
+
+std::string host_name() {
+  char buffer[256] = {};
+  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+}  // namespace macromd

@@ -1,0 +1,36 @@
+#pragma once
+// manifest.json: what ran, where, how and how fast (docs/file-formats.md). Written when the run
+// starts (status "running") and again when it ends, atomically each time.
+#include <cstdint>
+#include <string>
+
+namespace macromd {
+
+struct Manifest {
+  std::string scenario_file;
+  std::string command_line;
+  std::string name;
+  int dimension = 2;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  std::string host;
+  std::string start_time;  // ISO 8601, UTC
+  std::string end_time;
+  std::int64_t particles = 0;
+  std::int64_t steps = 0;          // completed
+  std::int64_t planned_steps = 0;  // over all stages
+  double wall_seconds = 0.0;
+  double atom_steps_per_second = 0.0;
+  std::int64_t neighbor_rebuilds = 0;
+  std::int64_t lost = 0;
+  std::string status = "running";  // running, completed, failed
+  std::string error;
+  int exit_status = 0;
+};
+
+[[nodiscard]] std::string manifest_json(const Manifest& m);
+void write_manifest(const std::string& path, const Manifest& m);
+[[nodiscard]] std::string utc_now_iso8601();
+[[nodiscard]] std::string host_name();
+
+}  // namespace macromd

@@ -1,0 +1,125 @@
+// `macromd run`: validate everything, then create the run directory, write the resolved
+// scenario and manifest, run the stages with thermo log and progress, and complete the files.
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "macromd/app/commands.hpp"
+#include "macromd/app/manifest.hpp"
+#include "macromd/app/progress.hpp"
+#include "macromd/app/run_directory.hpp"
+#include "macromd/app/scenario_loading.hpp"
+#include "macromd/core/error.hpp"
+#include "macromd/engine/build_model.hpp"
+#include "macromd/io/atomic_file.hpp"
+#include "macromd/io/thermo_log.hpp"
+
+namespace macromd {
+namespace {
+
+template <int D>
+int run_scenario(const Scenario& scenario, const RunOptions& options) {
+  Model<D> model = build_model<D>(scenario);
+  const std::size_t particles = model.system.particles.n_local();
+  Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
+  sim.prepare();  // the last input checks: nothing is written before they pass
+
+  const std::string dir = options.out.empty()
+                              ? (std::filesystem::path("runs") / scenario.simulation.name).string()
+                              : options.out;
+  create_run_directory(dir, options.force);
+  const auto in_dir = [&dir](const char* file) {
+    return (std::filesystem::path(dir) / file).string();
+  };
+  write_file_atomically(in_dir("scenario.resolved.toml"), to_resolved_toml(scenario));
+
+  Manifest manifest;
+  manifest.scenario_file = scenario.file;
+  manifest.command_line = options.command_line;
+  manifest.name = scenario.simulation.name;
+  manifest.dimension = D;
+  manifest.seed = scenario.simulation.seed;
+  manifest.threads = omp_get_max_threads();
+  manifest.host = host_name();
+  manifest.start_time = utc_now_iso8601();
+  manifest.particles = static_cast<std::int64_t>(particles);
+  manifest.planned_steps = scenario.total_steps();
+  write_manifest(in_dir("manifest.json"), manifest);
+
+  const std::int64_t last_step = sim.system().step + scenario.total_steps();
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  Progress<D>* progress = nullptr;
+  if (!options.quiet) {
+    auto p =
+        std::make_unique<Progress<D>>(stderr, terminal, sim.system().step, scenario.total_steps());
+    progress = p.get();
+    sim.add_observer(std::move(p));
+  }
+  auto thermo = std::make_unique<ThermoLog<D>>(scenario.output.thermo, in_dir("thermo.csv"),
+                                               options.quiet ? nullptr : &std::cout);
+  thermo->set_final_step(last_step);
+  if (terminal && isatty(fileno(stdout))) thermo->set_table_line_prefix("\r\033[K");
+  sim.add_observer(std::move(thermo));
+
+  if (!options.quiet)
+    fmt::print("{}: {}D, {} particles, {} steps in {} stage(s), {} thread(s) -> {}\n",
+               scenario.simulation.name, D, particles, scenario.total_steps(),
+               scenario.stages.size(), manifest.threads, dir);
+  std::fflush(stdout);
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::int64_t first_step = sim.system().step;
+  int status = 0;
+  try {
+    sim.setup();
+    for (const StageSection& stage : scenario.stages) {
+      sim.set_tools_move(stage.tools_move);
+      sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every);
+      sim.run(stage.steps);
+    }
+    sim.finish();
+    manifest.status = "completed";
+  } catch (const std::exception& e) {
+    if (progress) progress->clear_line();
+    manifest.status = "failed";
+    manifest.error = e.what();
+    status = 1;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest.end_time = utc_now_iso8601();
+  manifest.steps = sim.system().step - first_step;
+  manifest.wall_seconds = seconds;
+  manifest.atom_steps_per_second =
+      seconds > 0 ? static_cast<double>(particles) * manifest.steps / seconds : 0.0;
+  manifest.neighbor_rebuilds = sim.neighbors().rebuilds();
+  manifest.lost = sim.system().lost;
+  manifest.exit_status = status;
+  write_manifest(in_dir("manifest.json"), manifest);
+  if (status != 0) {
+    std::cerr << "error: " << manifest.error << "\n"
+              << "the run stopped at step " << sim.system().step << "; " << dir
+              << " holds what was written so far (thermo.csv.part)\n";
+    return status;
+  }
+  if (!options.quiet)
+    fmt::print(
+        "done: {} steps in {:.2f} s, {:.3g} atom-steps/s, {} neighbour-list rebuilds, "
+        "{} particles lost\n",
+        manifest.steps, seconds, manifest.atom_steps_per_second, manifest.neighbor_rebuilds,
+        manifest.lost);
+  return 0;
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  const Scenario scenario = load_with_overrides(options);
+  return with_dimension(scenario, [&]<int D>() { return run_scenario<D>(scenario, options); });
+}
+
+}  // namespace macromd

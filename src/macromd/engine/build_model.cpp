@@ -1,0 +1,295 @@
+#include "macromd/engine/build_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "macromd/core/error.hpp"
+#include "macromd/force/lennard_jones.hpp"
+#include "macromd/force/pair_force.hpp"
+#include "macromd/io/extxyz.hpp"
+#include "macromd/io/lammps_data.hpp"
+#include "macromd/scene/fill.hpp"
+#include "macromd/scene/shape.hpp"
+#include "macromd/scene/velocities.hpp"
+
+namespace macromd {
+namespace {
+
+template <int D>
+Vec<D> to_vec(const std::vector<double>& v) {
+  Vec<D> r{};
+  for (int d = 0; d < D && d < static_cast<int>(v.size()); ++d) r[d] = v[d];
+  return r;
+}
+
+Boundary boundary_named(const std::string& name) {
+  if (name == "periodic") return Boundary::kPeriodic;
+  if (name == "reflecting") return Boundary::kReflecting;
+  return Boundary::kOpen;
+}
+
+template <int D>
+Box<D> make_box(const BoxSection& box) {
+  Box<D> b;
+  b.lo = to_vec<D>(box.lo);
+  b.hi = to_vec<D>(box.hi);
+  for (int d = 0; d < D; ++d) b.boundary[d] = boundary_named(box.boundary[d]);
+  return b;
+}
+
+PairTable make_pairs(const Scenario& scenario) {
+  std::vector<Species> species;
+  for (const SpeciesSection& s : scenario.species)
+    species.push_back(Species{s.name, s.mass, s.epsilon, s.sigma});
+  PairTable table(species, scenario.simulation.cutoff);
+  for (const PairSection& p : scenario.pairs) {
+    const int a = table.find(p.a), b = table.find(p.b);
+    PairParams params = table(a, b);
+    const bool sigma_changed = p.sigma.has_value();
+    if (p.epsilon) params.epsilon = *p.epsilon;
+    if (p.sigma) params.sigma = *p.sigma;
+    // A new sigma moves the default cutoff with it, unless the cutoff is given too.
+    if (p.cutoff) {
+      params.cutoff = *p.cutoff;
+    } else if (sigma_changed) {
+      params.cutoff = scenario.simulation.cutoff * params.sigma;
+    }
+    table.set(a, b, params);
+  }
+  return table;
+}
+
+template <int D>
+Group<D> make_group(const BodySection& body) {
+  Group<D> g;
+  g.name = body.name;
+  if (body.role == "fixed") {
+    g.motion = Motion::kFixed;
+  } else if (body.role == "tool") {
+    g.motion = Motion::kKinematic;
+    g.velocity = to_vec<D>(body.velocity);
+    g.start_time = body.start;
+    if (body.stop) g.stop_time = *body.stop;
+  }
+  return g;
+}
+
+// A particle to add: position, velocity and species, before ids are given.
+template <int D>
+struct Seed {
+  Vec<D> r;
+  Vec<D> v;
+  int species;
+};
+
+int species_for_label(const PairTable& pairs, const ImportSpec& import, const std::string& label,
+                      int fallback_index) {
+  const auto mapped = import.species_map.find(label);
+  if (mapped != import.species_map.end()) return pairs.find(mapped->second);
+  if (const int s = pairs.find(label); s >= 0) return s;
+  if (fallback_index >= 0 && fallback_index < pairs.size()) return fallback_index;
+  throw InputError(fmt::format("{}: the file's species '{}' is not a species of the scenario",
+                               import.file, label),
+                   import.origin.of("file"),
+                   "map it with species_map = { \"" + label + "\" = \"NAME\" }");
+}
+
+template <int D>
+std::vector<Seed<D>> import_lammps(const PairTable& pairs, const ImportSpec& import) {
+  const LammpsData data = read_lammps_data(import.resolved_file);
+  std::vector<Seed<D>> out;
+  out.reserve(data.atoms.size());
+  for (std::size_t k = 0; k < data.atoms.size(); ++k) {
+    const LammpsAtom& atom = data.atoms[k];
+    Seed<D> s{};
+    for (int d = 0; d < D; ++d) s.r[d] = atom.x[d];
+    if (D == 2 && atom.x[2] != 0.0)
+      throw InputError(fmt::format("{}: atom {} has z = {}, but the scenario is 2D", import.file,
+                                   atom.id, atom.x[2]),
+                       import.origin.of("file"), "a 2D data file has z = 0 for every atom");
+    if (import.velocities && !data.velocities.empty())
+      for (int d = 0; d < D; ++d) s.v[d] = data.velocities[k][d];
+    s.species = species_for_label(pairs, import, std::to_string(atom.type), atom.type - 1);
+    out.push_back(s);
+  }
+  return out;
+}
+
+template <int D>
+std::vector<Seed<D>> import_extxyz(const PairTable& pairs, const ImportSpec& import) {
+  const std::vector<XyzFrame> frames = read_extxyz(import.resolved_file);
+  if (frames.empty())
+    throw InputError(fmt::format("{}: the file holds no frame", import.file),
+                     import.origin.of("file"));
+  const XyzFrame& frame = frames.front();
+  const XyzColumn* pos = frame.find("pos");
+  const XyzColumn* species = frame.find("species");
+  const XyzColumn* velo = frame.find("velo");
+  if (!pos || pos->type != 'R' || pos->width < D)
+    throw InputError(fmt::format("{}: no real 'pos' column with {} components", import.file, D),
+                     import.origin.of("file"));
+  std::vector<Seed<D>> out(frame.n);
+  for (std::size_t i = 0; i < frame.n; ++i) {
+    for (int d = 0; d < D; ++d) out[i].r[d] = pos->real[i * pos->width + d];
+    if (import.velocities && velo && velo->type == 'R' && velo->width >= D)
+      for (int d = 0; d < D; ++d) out[i].v[d] = velo->real[i * velo->width + d];
+    const std::string label =
+        species && species->type == 'S' ? species->text[i] : std::string(pairs.species()[0].name);
+    out[i].species = species_for_label(pairs, import, label, -1);
+  }
+  return out;
+}
+
+template <int D>
+std::string describe(const Bounds<D>& b) {
+  std::string lo, hi;
+  for (int d = 0; d < D; ++d) {
+    lo += fmt::format("{}{}", d ? ", " : "", b.lo[d]);
+    hi += fmt::format("{}{}", d ? ", " : "", b.hi[d]);
+  }
+  return fmt::format("[{}] to [{}]", lo, hi);
+}
+
+// Particles of a shape body, with the body's species and zero velocity.
+template <int D>
+std::vector<Seed<D>> fill_body(const Scenario& scenario, const BodySection& body,
+                               std::size_t body_index, const Box<D>& box, const PairTable& pairs,
+                               const Shape<D>& shape) {
+  const Bounds<D> box_bounds{box.lo, box.hi};
+  const Bounds<D> extent = shape.bounds();
+  // A bounded shape must lie in the box; an unbounded one (a half-space) is clipped by it.
+  for (int d = 0; d < D; ++d) {
+    const bool finite = std::isfinite(extent.lo[d]) && std::isfinite(extent.hi[d]);
+    if (finite && (extent.lo[d] < box.lo[d] || extent.hi[d] > box.hi[d]))
+      throw InputError(fmt::format("body '{}' extends outside the box: its shape spans {}, the "
+                                   "box {}",
+                                   body.name, describe(extent), describe(box_bounds)),
+                       body.shape->origin.table, "move or shrink the shape, or enlarge the box");
+  }
+  const std::vector<Vec<D>> points =
+      fill_shape(shape, *body.lattice, box_bounds, scenario.simulation.seed, body_index + 1);
+  std::vector<Seed<D>> out;
+  out.reserve(points.size());
+  const int species = pairs.find(body.species);
+  for (const Vec<D>& r : points) out.push_back({r, Vec<D>{}, species});
+  return out;
+}
+
+template <int D>
+void check_timestep(const Scenario& scenario, const System<D>& system, const EngineSettings& es) {
+  // The neighbour list tolerates skin/2 of motion between checks: a first step that moves a
+  // particle further would miss pairs, and the run would stop at once as unstable.
+  const auto& p = system.particles;
+  double fastest = 0.0;
+  std::int64_t fastest_id = 0;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    const Group<D>& g = system.groups[p.group[i]];
+    double v2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      const double u = g.motion == Motion::kKinematic ? g.velocity[d] : p.v[d][i];
+      v2 += u * u;
+    }
+    if (v2 > fastest * fastest) {
+      fastest = std::sqrt(v2);
+      fastest_id = p.id[i];
+    }
+  }
+  const double limit = 0.5 * es.skin;
+  if (fastest * es.dt > limit)
+    throw InputError(
+        fmt::format("simulation.timestep: a step of {} moves particle {} (speed {:.4g}) by "
+                    "{:.4g}, more than half the neighbour skin ({})",
+                    es.dt, fastest_id, fastest, fastest * es.dt, limit),
+        scenario.simulation.origin.of("timestep"),
+        fmt::format("use a timestep below {:.3g} or a larger skin", limit / fastest));
+}
+
+}  // namespace
+
+template <int D>
+Model<D> build_model(const Scenario& scenario) {
+  Model<D> model;
+  System<D>& system = model.system;
+  system.box = make_box<D>(scenario.box);
+  system.pairs = make_pairs(scenario);
+  system.groups.clear();
+
+  std::vector<std::unique_ptr<Shape<D>>> shapes(scenario.bodies.size());
+  std::int64_t next_id = 1;
+  for (std::size_t b = 0; b < scenario.bodies.size(); ++b) {
+    const BodySection& body = scenario.bodies[b];
+    system.groups.push_back(make_group<D>(body));
+    std::vector<Seed<D>> seeds;
+    if (body.import) {
+      seeds = body.import->format == "lammps-data" ? import_lammps<D>(system.pairs, *body.import)
+                                                   : import_extxyz<D>(system.pairs, *body.import);
+    } else {
+      shapes[b] = make_shape<D>(*body.shape);
+      seeds = fill_body(scenario, body, b, system.box, system.pairs, *shapes[b]);
+    }
+    // Overlap with earlier shape bodies: an error, or carved out when allowed.
+    std::vector<Seed<D>> kept;
+    kept.reserve(seeds.size());
+    for (const Seed<D>& s : seeds) {
+      std::size_t inside = scenario.bodies.size();
+      for (std::size_t e = 0; e < b && inside == scenario.bodies.size(); ++e)
+        if (shapes[e] && shapes[e]->contains(s.r)) inside = e;
+      if (inside == scenario.bodies.size()) {
+        kept.push_back(s);
+      } else if (!body.allow_overlap) {
+        throw InputError(
+            fmt::format("body '{}' overlaps body '{}'", body.name, scenario.bodies[inside].name),
+            body.origin.table,
+            "move one of them, or set allow_overlap = true to carve this body out "
+            "of the earlier one");
+      }
+    }
+    if (kept.empty())
+      throw InputError(fmt::format("body '{}' has no particles (its shape misses the box, or "
+                                   "its lattice is coarser than the shape)",
+                                   body.name),
+                       body.origin.table);
+
+    const std::size_t first = system.particles.n_local();
+    for (const Seed<D>& s : kept)
+      system.particles.add(s.r, s.v, s.species, next_id++, static_cast<int>(b));
+    const std::size_t last = system.particles.n_local();
+    const auto in_body = [first, last](std::size_t i) { return i >= first && i < last; };
+
+    if (body.role == "free" && body.temperature > 0.0)
+      assign_temperature(system, body.temperature, scenario.simulation.seed, in_body);
+    const Vec<D> drift = to_vec<D>(body.velocity);
+    for (std::size_t i = first; i < last; ++i) {
+      for (int d = 0; d < D; ++d) {
+        double& v = system.particles.v[d][i];
+        if (body.role == "fixed") v = 0.0;
+        if (body.role == "tool") v = body.start <= 0.0 ? drift[d] : 0.0;
+        if (body.role == "free") v += drift[d];
+      }
+    }
+    model.bodies.push_back({body.name, body.role, kept.size()});
+  }
+
+  model.forces.add(std::make_unique<PairForce<D, LennardJones>>(system.pairs));
+  model.settings.dt = scenario.simulation.timestep;
+  model.settings.skin = scenario.simulation.skin;
+  model.settings.min_start_distance = scenario.simulation.min_start_distance;
+  model.settings.allow_close_start = scenario.simulation.allow_close_start;
+
+  try {
+    validate_setup(system, model.settings);
+  } catch (const InputError& e) {
+    // The engine names what is wrong; point at the box, whose size is usually what to change.
+    throw InputError(e.what(), scenario.box.origin.of("hi"), e.hint());
+  }
+  check_timestep(scenario, system, model.settings);
+  return model;
+}
+
+template Model<2> build_model<2>(const Scenario&);
+template Model<3> build_model<3>(const Scenario&);
+
+}  // namespace macromd

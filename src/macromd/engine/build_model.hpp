@@ -1,0 +1,36 @@
+#pragma once
+// Builds what the engine runs from a scenario: the box, the pair table, one group per body
+// (with its motion rule) and the particles of every body (filled shapes or imported files),
+// then the force terms and engine settings. Every check that needs particles is made here
+// and reported at the scenario position of the key at fault: a body outside the box, bodies
+// that overlap, a body with no particles, a cutoff too long for the box, a timestep that would
+// move a particle too far in the first step.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "macromd/core/system.hpp"
+#include "macromd/engine/simulation.hpp"
+#include "macromd/force/force_term.hpp"
+#include "macromd/scenario/scenario.hpp"
+
+namespace macromd {
+
+struct BodyReport {
+  std::string name;
+  std::string role;
+  std::size_t particles = 0;
+};
+
+template <int D>
+struct Model {
+  System<D> system;
+  ForceField<D> forces;
+  EngineSettings settings;
+  std::vector<BodyReport> bodies;
+};
+
+template <int D>
+[[nodiscard]] Model<D> build_model(const Scenario& scenario);
+
+}  // namespace macromd

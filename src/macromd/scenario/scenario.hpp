@@ -1,0 +1,159 @@
+#pragma once
+// A scenario: the typed, validated content of a scenario file (docs/scenario.md). Every value
+// is in reduced units and every table remembers where it was written, so that errors found
+// later (a body outside the box, say) still point at `file:line:column`.
+//
+// Dimension-free on purpose: vectors are std::vector<double> of length `dimension`, checked by
+// the parser; the engine's compile-time D is chosen from `simulation.dimension` at the top.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "macromd/core/error.hpp"
+
+namespace macromd {
+
+// Where each key of a table was written: key name -> position. `table` is the table itself.
+struct Origin {
+  SourcePosition table;
+  std::map<std::string, SourcePosition> keys;
+  // Position of `key`, or of the table when the key was not written (a default).
+  [[nodiscard]] SourcePosition of(const std::string& key) const {
+    const auto it = keys.find(key);
+    return it != keys.end() ? it->second : table;
+  }
+};
+
+struct SimulationSection {
+  std::string name = "macromd";
+  int dimension = 2;
+  std::uint64_t seed = 1;
+  double timestep = 0.005;
+  double skin = 0.3;
+  double cutoff = 2.5;  // default cutoff of every pair, in units of that pair's sigma
+  double min_start_distance = 0.5;  // in sigma of the pair
+  bool allow_close_start = false;
+  Origin origin;
+};
+
+struct StageSection {
+  std::string name;
+  std::int64_t steps = 0;  // from `steps`, or from `time` / timestep rounded to nearest
+  std::optional<double> time;  // as written, when the stage was given as a time
+  bool tools_move = true;       // kinematic tools move (else they hold still) in this stage
+  // Velocity-rescaling thermostat for preparation stages: every `thermostat_every` steps the
+  // free particles are rescaled to `thermostat_temperature`. Disabled when every == 0.
+  double thermostat_temperature = 0.0;
+  std::int64_t thermostat_every = 0;
+  Origin origin;
+};
+
+struct BoxSection {
+  std::vector<double> lo, hi;
+  std::vector<std::string> boundary;  // per axis: periodic, reflecting, open
+  Origin origin;
+};
+
+struct SpeciesSection {
+  std::string name;
+  double mass = 1.0;
+  double epsilon = 1.0;
+  double sigma = 1.0;
+  Origin origin;
+};
+
+struct PairSection {
+  std::string a, b;  // species names
+  std::optional<double> epsilon, sigma, cutoff;  // unset = mixed default
+  Origin origin;
+};
+
+// A shape: a primitive, or a union/difference of shapes.
+struct ShapeSpec {
+  std::string type;  // rectangle, box, disc, sphere, ring, polygon, half-space, union, difference
+  std::vector<double> lo, hi;      // rectangle (2D), box (3D)
+  std::vector<double> center;      // disc, sphere, ring
+  double radius = 0.0;             // disc, sphere; outer radius of a ring
+  double inner_radius = 0.0;       // ring
+  std::vector<std::vector<double>> vertices;  // polygon (2D), in order
+  std::vector<double> point, normal;          // half-space: {x : (x - point) . normal <= 0}
+  std::vector<ShapeSpec> parts;    // union: any; difference: first minus the rest
+  Origin origin;
+};
+
+struct LatticeSpec {
+  std::string type = "hex";  // hex, square (2D); fcc, bcc, sc (3D); random
+  std::optional<double> spacing;  // nearest-neighbour distance
+  std::optional<double> density;  // number density
+  std::optional<std::int64_t> count;  // number of particles wanted in the shape
+  double min_distance = 0.8;  // random only: closest allowed pair
+  std::vector<double> origin_point;  // lattice origin; default: the shape's lower corner
+  Origin origin;
+};
+
+// An initial configuration read from a file instead of filling a shape.
+struct ImportSpec {
+  std::string format;  // lammps-data, extxyz
+  std::string file;    // as written (relative to the scenario file's folder)
+  std::string resolved_file;  // absolute path
+  // File type (LAMMPS) or species label (extxyz) -> species name. Empty: same names, or
+  // type N -> the N-th species.
+  std::map<std::string, std::string> species_map;
+  bool velocities = true;  // take velocities from the file when it has them
+  Origin origin;
+};
+
+struct BodySection {
+  std::string name;
+  std::string species;  // for shape bodies (imports take species from the file)
+  std::optional<ShapeSpec> shape;
+  std::optional<LatticeSpec> lattice;
+  std::optional<ImportSpec> import;
+  std::vector<double> velocity;  // initial velocity (free) or prescribed velocity (tool)
+  double temperature = 0.0;      // Maxwell-Boltzmann, zero net momentum, added to velocity
+  std::string role = "free";     // free, fixed, tool
+  double start = 0.0;            // tool: when it starts moving (simulated time)
+  std::optional<double> stop;    // tool: when it stops
+  // May overlap earlier bodies: its points inside them are dropped. Otherwise an overlap is an
+  // error.
+  bool allow_overlap = false;
+  Origin origin;
+};
+
+struct OutputSpec {  // one trajectory / field / image output
+  std::string format;  // trajectory: extxyz, lammps-dump, vtu, h5md; image: png; field: vti, csv
+  std::int64_t every = 0;
+  std::vector<std::string> columns;  // trajectory columns, field names or colour-by quantity
+  std::map<std::string, std::string> options;  // format-specific, validated by the writer
+  Origin origin;
+};
+
+struct OutputSection {
+  std::int64_t thermo = 100;
+  std::vector<OutputSpec> trajectories;
+  std::vector<OutputSpec> fields;
+  std::vector<OutputSpec> images;
+  Origin origin;
+};
+
+struct Scenario {
+  std::string file;  // path of the scenario file as given
+  SimulationSection simulation;
+  std::vector<StageSection> stages;  // at least one
+  BoxSection box;
+  std::vector<SpeciesSection> species;  // at least one
+  std::vector<PairSection> pairs;
+  std::vector<BodySection> bodies;  // at least one
+  OutputSection output;
+
+  [[nodiscard]] std::int64_t total_steps() const {
+    std::int64_t n = 0;
+    for (const auto& s : stages) n += s.steps;
+    return n;
+  }
+};
+
+}  // namespace macromd
