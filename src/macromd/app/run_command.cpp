@@ -26,7 +26,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
-  sim.prepare();  // the last input checks: nothing is written before they pass
+  prepare_from_scenario(sim,
+                        scenario);  // the last input checks: nothing is written before they pass
 
   const std::string dir = options.out.empty()
                               ? (std::filesystem::path("runs") / scenario.simulation.name).string()

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -289,6 +290,30 @@ Model<D> build_model(const Scenario& scenario) {
   return model;
 }
 
+template <int D>
+void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario) {
+  try {
+    sim.prepare();
+  } catch (const CloseStartError& e) {
+    // Groups are bodies, in order: point at the later of the two bodies, the one that was
+    // placed where there was no room.
+    const auto& p = sim.system().particles;
+    int body = 0;
+    for (std::size_t i = 0; i < p.n_local(); ++i)
+      if (p.id[i] == e.first || p.id[i] == e.second) body = std::max(body, p.group[i]);
+    const SourcePosition where = scenario.bodies[body].origin.table;
+    const std::string allow = scenario.simulation.origin.keys.count("allow_close_start")
+                                  ? ""
+                                  : ", or set "
+                                    "simulation."
+                                    "allow_close_start = "
+                                    "true";
+    throw InputError(e.what(), where, "space the particles further apart" + allow);
+  }
+}
+
+template void prepare_from_scenario<2>(Simulation<2>&, const Scenario&);
+template void prepare_from_scenario<3>(Simulation<3>&, const Scenario&);
 template Model<2> build_model<2>(const Scenario&);
 template Model<3> build_model<3>(const Scenario&);
 

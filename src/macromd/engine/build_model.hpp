@@ -33,4 +33,9 @@ struct Model {
 template <int D>
 [[nodiscard]] Model<D> build_model(const Scenario& scenario);
 
+// Simulation::prepare(), with particles that start too close reported at their body in the
+// scenario file.
+template <int D>
+void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario);
+
 }  // namespace macromd

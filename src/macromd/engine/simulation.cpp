@@ -83,13 +83,14 @@ void validate_start_distances(const System<D>& system, const NeighborList<D>& ne
       double r2 = 0.0;
       for (int d = 0; d < D; ++d) r2 += (p.x[d][i] - p.x[d][j]) * (p.x[d][i] - p.x[d][j]);
       if (r2 < limit * limit)
-        throw InputError(
+        throw CloseStartError(
             fmt::format("particles {} and {} start {:.4g} apart, closer than {} sigma ({:.4g}) "
                         "of pair '{}'-'{}': the repulsion would throw them apart",
                         p.id[i], p.id[j], std::sqrt(r2), settings.min_start_distance, limit,
                         system.pairs.species()[p.species[i]].name,
                         system.pairs.species()[p.species[j]].name),
-            {}, "space the particles further apart, or allow close starts explicitly");
+            "space the particles further apart, or allow close starts explicitly", p.id[i],
+            p.id[j]);
     }
   }
 }

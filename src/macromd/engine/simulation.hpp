@@ -3,8 +3,10 @@
 // executed (neighbour list, leap-frog) and who watches (observers). The main loop reads like
 // the algorithm of the paper, section 4.
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "macromd/core/error.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/engine/observer.hpp"
 #include "macromd/force/force_term.hpp"
@@ -72,6 +74,15 @@ class Simulation {
   bool ready_ = false;
   double thermostat_temperature_ = 0.0;
   std::int64_t thermostat_every_ = 0;
+};
+
+// Two particles that start too close, by global id: an InputError that callers who know where
+// the particles came from (a scenario's bodies) can point at.
+class CloseStartError : public InputError {
+ public:
+  CloseStartError(std::string message, std::string hint, std::int64_t first, std::int64_t second)
+      : InputError(std::move(message), {}, std::move(hint)), first(first), second(second) {}
+  std::int64_t first, second;
 };
 
 // The checks setup() makes before any work, exposed for `macromd check`.

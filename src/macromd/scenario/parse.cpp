@@ -1,0 +1,695 @@
+// Validation of a scenario document (docs/scenario.md is the reference for every key checked
+// here). Sections are read in dependency order: simulation (the dimension sizes every vector),
+// box, species, pairs and stages, bodies (they name species), output.
+#include "macromd/scenario/parse.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "macromd/scenario/overrides.hpp"
+#include "macromd/scenario/suggest.hpp"
+#include "macromd/scenario/toml_reader.hpp"
+#include "macromd/scenario/toml_text.hpp"
+
+namespace macromd {
+
+namespace {
+
+using Names = std::vector<std::string>;
+
+const Names kSections = {"simulation", "stage", "box", "species", "pair", "body", "output"};
+const Names kSimulationKeys = {"name",
+                               "dimension",
+                               "seed",
+                               "timestep",
+                               "skin",
+                               "cutoff",
+                               "min_start_distance",
+                               "allow_close_start"};
+const Names kStageKeys = {"name", "steps", "time", "tools_move", "thermostat"};
+const Names kThermostatKeys = {"temperature", "every"};
+const Names kBoxKeys = {"lo", "hi", "boundary"};
+const Names kBoundaries = {"periodic", "reflecting", "open"};
+const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
+const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
+const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",       "velocity",
+                         "temperature", "role",    "start", "stop",    "allow_overlap"};
+const Names kRoles = {"free", "fixed", "tool"};
+const Names kShapeTypes = {"rectangle", "box",        "disc",  "sphere",    "ring",
+                           "polygon",   "half-space", "union", "difference"};
+const Names kShapeKeys = {"type",         "lo",       "hi",    "center", "radius",
+                          "inner_radius", "vertices", "point", "normal", "parts"};
+const Names kLatticeTypes = {"hex", "square", "fcc", "bcc", "sc", "random"};
+const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance", "origin"};
+const Names kImportFormats = {"lammps-data", "extxyz"};
+const Names kImportKeys = {"format", "file", "species_map", "velocities"};
+const Names kOutputKeys = {"thermo", "trajectory", "image", "field"};
+const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md"};
+const Names kTrajectoryKeys = {"format", "every", "columns"};
+const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
+                                  "velocity", "force",   "kinetic_energy", "potential_energy",
+                                  "speed",    "virial",  "coordination"};
+const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
+const Names kImageFormats = {"png"};
+const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
+const Names kColorBy = {"species",          "group",       "speed", "kinetic_energy",
+                        "potential_energy", "coordination"};
+const Names kColormaps = {"viridis", "magma", "diverging"};
+const Names kFieldFormats = {"vti", "csv"};
+const Names kFieldKeys = {"format", "every", "cell_size", "samples", "fields"};
+const Names kFieldNames = {"density", "velocity", "temperature", "pressure"};
+
+// Keys each shape takes besides `type`.
+const std::map<std::string, Names>& shape_keys() {
+  static const std::map<std::string, Names> keys = {
+      {"rectangle", {"lo", "hi"}},
+      {"box", {"lo", "hi"}},
+      {"disc", {"center", "radius"}},
+      {"sphere", {"center", "radius"}},
+      {"ring", {"center", "radius", "inner_radius"}},
+      {"polygon", {"vertices"}},
+      {"half-space", {"point", "normal"}},
+      {"union", {"parts"}},
+      {"difference", {"parts"}},
+  };
+  return keys;
+}
+
+bool contains(const Names& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// Where a missing section is reported: the top of the file.
+SourcePosition top_of(const std::string& file) { return {file, 1, 0}; }
+
+double positive(const TableReader& r, std::string_view key, double fallback) {
+  const double value = r.number(key).value_or(fallback);
+  r.check(value > 0, key, fmt::format("must be > 0, got {}", value));
+  return value;
+}
+
+std::optional<double> optional_positive(const TableReader& r, std::string_view key) {
+  const auto value = r.number(key);
+  if (value) r.check(*value > 0, key, fmt::format("must be > 0, got {}", *value));
+  return value;
+}
+
+double non_negative(const TableReader& r, std::string_view key, double fallback) {
+  const double value = r.number(key).value_or(fallback);
+  r.check(value >= 0, key, fmt::format("must be >= 0, got {}", value));
+  return value;
+}
+
+std::int64_t positive_integer(const TableReader& r, std::string_view key, std::int64_t fallback) {
+  const std::int64_t value = r.integer(key).value_or(fallback);
+  r.check(value > 0, key, fmt::format("must be > 0, got {}", value));
+  return value;
+}
+
+bool is_safe_name(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+  });
+}
+
+// A list of distinct names, each from `allowed`, at least one.
+Names name_list(const TableReader& r, std::string_view key, const Names& allowed,
+                std::string_view noun, const Names& fallback) {
+  const auto value = r.strings(key);
+  if (!value) return fallback;
+  r.check(!value->empty(), key, fmt::format("must list at least one {}", noun),
+          fmt::format("known: {}", join(allowed)));
+  const auto* array = r.find(key)->as_array();
+  for (std::size_t i = 0; i < value->size(); ++i) {
+    const std::string& name = (*value)[i];
+    const std::string path = fmt::format("{}[{}]", r.key_path(key), i);
+    if (!contains(allowed, name)) {
+      fail_at((*array)[i], path, fmt::format("unknown {} '{}'", noun, name),
+              suggestion_hint(name, allowed, "expected one of"));
+    }
+    if (std::find(value->begin(), value->begin() + static_cast<std::ptrdiff_t>(i), name) !=
+        value->begin() + static_cast<std::ptrdiff_t>(i)) {
+      fail_at((*array)[i], path, fmt::format("'{}' is listed twice", name));
+    }
+  }
+  return *value;
+}
+
+class Validator {
+ public:
+  Validator(const toml::table& document, std::string file, std::filesystem::path base_dir)
+      : root_(document, "", "the scenario"),
+        file_(std::move(file)),
+        base_dir_(std::move(base_dir)) {}
+
+  Scenario run() {
+    root_.allow_only(kSections);
+    scenario_.file = file_;
+    read_simulation();
+    read_box();
+    read_species();
+    read_pairs();
+    read_stages();
+    read_bodies();
+    read_output();
+    return std::move(scenario_);
+  }
+
+ private:
+  [[nodiscard]] std::size_t dim() const {
+    return static_cast<std::size_t>(scenario_.simulation.dimension);
+  }
+
+  // The tables of a required [[key]], at least one.
+  std::vector<TableReader> required_tables(const std::string& key, std::string_view what) const {
+    if (!root_.has(key)) {
+      throw InputError(fmt::format("missing required section [[{}]]", key), top_of(file_),
+                       fmt::format("a scenario needs at least one {}", what));
+    }
+    auto tables = root_.tables(key);
+    root_.check(!tables.empty(), key, fmt::format("needs at least one {}", what));
+    return tables;
+  }
+
+  // Reads `name` (default `fallback`; required when there is none), renames `r` after it so
+  // that messages say "body 'slab'", rejects keys not in `allowed`, and checks that the name
+  // is not among `seen`.
+  std::string read_name(TableReader& r, std::string_view kind, const std::string& fallback,
+                        const Names& allowed, std::map<std::string, SourcePosition>& seen) const {
+    const std::optional<std::string> written = r.string("name");
+    const std::string name = written.value_or(fallback);
+    if (!name.empty()) r.rename(fmt::format("{} '{}'", kind, name));
+    r.allow_only(allowed);
+    if (fallback.empty()) r.require("name");
+    r.check(!name.empty(), "name", "must not be empty");
+    const auto [it, inserted] = seen.emplace(name, r.key_position("name"));
+    if (!inserted) {
+      r.fail("name", fmt::format("duplicate {} name '{}'", kind, name),
+             it->second.line > 0 ? fmt::format("first used at line {}", it->second.line) : "");
+    }
+    return name;
+  }
+
+  // Throws at `node` unless `name` is a species defined in [[species]].
+  void check_species(const toml::node& node, std::string_view path, const std::string& name) const {
+    if (std::any_of(scenario_.species.begin(), scenario_.species.end(),
+                    [&](const SpeciesSection& s) { return s.name == name; })) {
+      return;
+    }
+    fail_at(node, path, fmt::format("unknown species '{}'", name),
+            suggestion_hint(name, species_names(), "known species"));
+  }
+
+  [[nodiscard]] Names species_names() const {
+    Names names;
+    for (const auto& s : scenario_.species) names.push_back(s.name);
+    return names;
+  }
+
+  void read_simulation() {
+    if (!root_.has("simulation")) {
+      throw InputError("missing required section [simulation]", top_of(file_),
+                       "start the file with [simulation] and dimension = 2 or 3");
+    }
+    const TableReader r = root_.sub("simulation", "[simulation]");
+    r.allow_only(kSimulationKeys);
+    SimulationSection& s = scenario_.simulation;
+    r.require("dimension", "dimension = 2 or dimension = 3");
+    const std::int64_t dimension = *r.integer("dimension");
+    r.check(dimension == 2 || dimension == 3, "dimension",
+            fmt::format("must be 2 or 3, got {}", dimension));
+    s.dimension = static_cast<int>(dimension);
+    s.name = r.string("name").value_or(s.name);
+    r.check(is_safe_name(s.name), "name", fmt::format("'{}' is not a safe directory name", s.name),
+            "use only letters, digits, '.', '_' and '-'");
+    const std::int64_t seed = r.integer("seed").value_or(static_cast<std::int64_t>(s.seed));
+    r.check(seed >= 0, "seed", fmt::format("must be >= 0, got {}", seed));
+    s.seed = static_cast<std::uint64_t>(seed);
+    s.timestep = positive(r, "timestep", s.timestep);
+    s.skin = non_negative(r, "skin", s.skin);
+    s.cutoff = positive(r, "cutoff", s.cutoff);
+    s.min_start_distance = positive(r, "min_start_distance", s.min_start_distance);
+    s.allow_close_start = r.boolean("allow_close_start").value_or(s.allow_close_start);
+    s.origin = r.origin();
+  }
+
+  void read_box() {
+    if (!root_.has("box")) {
+      throw InputError("missing required section [box]", top_of(file_),
+                       "add [box] with hi = [...]");
+    }
+    const TableReader r = root_.sub("box", "[box]");
+    r.allow_only(kBoxKeys);
+    BoxSection& box = scenario_.box;
+    box.lo = r.vector("lo", dim()).value_or(std::vector<double>(dim(), 0.0));
+    r.require("hi");
+    box.hi = *r.vector("hi", dim());
+    for (std::size_t axis = 0; axis < dim(); ++axis) {
+      r.check(
+          box.hi[axis] > box.lo[axis], "hi",
+          fmt::format("hi[{}] = {} must be > lo[{}] = {}", axis, box.hi[axis], axis, box.lo[axis]));
+    }
+    box.boundary.assign(dim(), "periodic");
+    if (const auto* node = r.find("boundary")) {
+      const std::string path = r.key_path("boundary");
+      auto check_name = [&](const toml::node& n, const std::string& at) {
+        const std::string name = string_of(n, at);
+        if (!contains(kBoundaries, name)) {
+          fail_at(n, at, fmt::format("unknown boundary '{}'", name),
+                  suggestion_hint(name, kBoundaries, "expected one of"));
+        }
+        return name;
+      };
+      if (const auto* array = node->as_array()) {
+        if (array->size() != dim()) {
+          fail_at(*node, path,
+                  fmt::format("expected one boundary or an array of {}, got {} value{}", dim(),
+                              array->size(), array->size() == 1 ? "" : "s"));
+        }
+        for (std::size_t axis = 0; axis < dim(); ++axis) {
+          box.boundary[axis] = check_name((*array)[axis], fmt::format("{}[{}]", path, axis));
+        }
+      } else if (node->is_string()) {
+        box.boundary.assign(dim(), check_name(*node, path));
+      } else {
+        fail_at(*node, path,
+                fmt::format("expected a boundary name or an array of {}, got {}", dim(),
+                            describe(*node)));
+      }
+    }
+    box.origin = r.origin();
+  }
+
+  void read_species() {
+    std::map<std::string, SourcePosition> seen;
+    for (auto& r : required_tables("species", "species")) {
+      SpeciesSection s;
+      s.name = read_name(r, "species", "", kSpeciesKeys, seen);
+      s.mass = positive(r, "mass", s.mass);
+      s.epsilon = positive(r, "epsilon", s.epsilon);
+      s.sigma = positive(r, "sigma", s.sigma);
+      s.origin = r.origin();
+      scenario_.species.push_back(std::move(s));
+    }
+  }
+
+  void read_pairs() {
+    std::map<std::pair<std::string, std::string>, SourcePosition> seen;
+    for (auto& r : root_.tables("pair")) {
+      r.require("species", "species = [\"a\", \"b\"]");
+      const auto names = *r.strings("species");
+      if (names.size() == 2) r.rename(fmt::format("pair ({}, {})", names[0], names[1]));
+      r.allow_only(kPairKeys);
+      r.check(names.size() == 2, "species",
+              fmt::format("expected an array of 2 species names, got {}", names.size()));
+      const auto* array = r.find("species")->as_array();
+      for (std::size_t i = 0; i < 2; ++i) {
+        check_species((*array)[i], fmt::format("{}[{}]", r.key_path("species"), i), names[i]);
+      }
+      PairSection p;
+      p.a = names[0];
+      p.b = names[1];
+      const auto key = std::minmax(p.a, p.b);
+      const auto [it, inserted] = seen.emplace(key, r.key_position("species"));
+      if (!inserted) {
+        r.fail("species", fmt::format("the pair ({}, {}) is given twice", key.first, key.second),
+               it->second.line > 0 ? fmt::format("first at line {}", it->second.line) : "");
+      }
+      p.epsilon = optional_positive(r, "epsilon");
+      p.sigma = optional_positive(r, "sigma");
+      p.cutoff = optional_positive(r, "cutoff");
+      p.origin = r.origin();
+      scenario_.pairs.push_back(std::move(p));
+    }
+  }
+
+  void read_stages() {
+    std::map<std::string, SourcePosition> seen;
+    const double dt = scenario_.simulation.timestep;
+    auto tables = required_tables("stage", "stage");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      TableReader& r = tables[i];
+      StageSection s;
+      s.name = read_name(r, "stage", fmt::format("stage{}", i + 1), kStageKeys, seen);
+      if (r.has("steps") && r.has("time")) {
+        const auto keys = r.keys();  // report at the one written second
+        const bool time_first = std::find(keys.begin(), keys.end(), "time") <
+                                std::find(keys.begin(), keys.end(), "steps");
+        r.fail_key(time_first ? "steps" : "time", "give either steps or time, not both");
+      }
+      if (const auto steps = r.integer("steps")) {
+        r.check(*steps > 0, "steps", fmt::format("must be > 0, got {}", *steps));
+        s.steps = *steps;
+      } else if (const auto time = r.number("time")) {
+        r.check(*time > 0, "time", fmt::format("must be > 0, got {}", *time));
+        const double steps = std::round(*time / dt);
+        r.check(steps >= 1, "time", fmt::format("{} is less than one timestep ({})", *time, dt));
+        r.check(steps < 1e15, "time", fmt::format("{} is too many timesteps", steps));
+        s.steps = static_cast<std::int64_t>(steps);
+        s.time = *time;
+      } else {
+        r.fail_table("needs a length: steps or time", "steps = 10000, or time = 50.0");
+      }
+      s.tools_move = r.boolean("tools_move").value_or(s.tools_move);
+      if (r.has("thermostat")) {
+        const TableReader t = r.sub("thermostat");
+        t.allow_only(kThermostatKeys);
+        t.require("temperature");
+        s.thermostat_temperature = non_negative(t, "temperature", 0.0);
+        s.thermostat_every = positive_integer(t, "every", 10);
+      }
+      s.origin = r.origin();
+      scenario_.stages.push_back(std::move(s));
+    }
+  }
+
+  ShapeSpec read_shape(const TableReader& r) const {
+    r.allow_only(kShapeKeys);
+    r.require("type", fmt::format("one of: {}", join(kShapeTypes)));
+    ShapeSpec shape;
+    shape.type = *r.choice("type", kShapeTypes, "shape type");
+    const bool two_d = dim() == 2;
+    const std::string& type = shape.type;
+    if (!two_d && (type == "rectangle" || type == "disc" || type == "ring" || type == "polygon")) {
+      r.fail("type", fmt::format("a {} is 2D, but this scenario is 3D", type),
+             type == "rectangle" ? "use type = \"box\""
+             : type == "disc"    ? "use type = \"sphere\""
+                                 : "");
+    }
+    if (two_d && (type == "box" || type == "sphere")) {
+      r.fail("type", fmt::format("a {} is 3D, but this scenario is 2D", type),
+             type == "box" ? "use type = \"rectangle\"" : "use type = \"disc\"");
+    }
+    const Names& keys = shape_keys().at(type);
+    for (const auto& key : r.keys()) {
+      if (key != "type" && !contains(keys, key)) {
+        r.fail_key(key, fmt::format("a {} shape has no '{}'", type, key),
+                   fmt::format("a {} takes {}", type, join(keys)));
+      }
+    }
+    for (const auto& key : keys) r.require(key);
+    if (type == "rectangle" || type == "box") {
+      shape.lo = *r.vector("lo", dim());
+      shape.hi = *r.vector("hi", dim());
+      for (std::size_t axis = 0; axis < dim(); ++axis) {
+        r.check(shape.hi[axis] > shape.lo[axis], "hi",
+                fmt::format("hi[{}] = {} must be > lo[{}] = {}", axis, shape.hi[axis], axis,
+                            shape.lo[axis]));
+      }
+    } else if (type == "disc" || type == "sphere" || type == "ring") {
+      shape.center = *r.vector("center", dim());
+      shape.radius = positive(r, "radius", 0.0);
+      if (type == "ring") {
+        shape.inner_radius = non_negative(r, "inner_radius", 0.0);
+        r.check(shape.inner_radius < shape.radius, "inner_radius",
+                fmt::format("must be < radius ({}), got {}", shape.radius, shape.inner_radius));
+      }
+    } else if (type == "polygon") {
+      const auto* node = r.find("vertices");
+      const auto* array = node->as_array();
+      if (array == nullptr) {
+        r.fail("vertices",
+               fmt::format("expected an array of [x, y] points, got {}", describe(*node)));
+      }
+      r.check(array->size() >= 3, "vertices",
+              fmt::format("a polygon needs at least 3 vertices, got {}", array->size()));
+      double twice_area = 0.0;
+      for (std::size_t i = 0; i < array->size(); ++i) {
+        shape.vertices.push_back(
+            vector_of((*array)[i], fmt::format("{}[{}]", r.key_path("vertices"), i), 2));
+      }
+      for (std::size_t i = 0; i < shape.vertices.size(); ++i) {
+        const auto& p = shape.vertices[i];
+        const auto& q = shape.vertices[(i + 1) % shape.vertices.size()];
+        twice_area += p[0] * q[1] - q[0] * p[1];
+      }
+      r.check(twice_area != 0.0, "vertices", "the vertices enclose no area");
+    } else if (type == "half-space") {
+      shape.point = *r.vector("point", dim());
+      shape.normal = *r.vector("normal", dim());
+      r.check(
+          std::any_of(shape.normal.begin(), shape.normal.end(), [](double x) { return x != 0; }),
+          "normal", "must not be zero");
+    } else {  // union, difference
+      const auto parts = r.tables("parts");
+      const std::size_t needed = type == "union" ? 1 : 2;
+      r.check(parts.size() >= needed, "parts",
+              fmt::format("a {} needs at least {} part{}, got {}", type, needed,
+                          needed == 1 ? "" : "s", parts.size()),
+              type == "difference" ? "the first part minus the others" : "");
+      for (const auto& part : parts) shape.parts.push_back(read_shape(part));
+    }
+    shape.origin = r.origin();
+    return shape;
+  }
+
+  LatticeSpec read_lattice(const TableReader& r) const {
+    r.allow_only(kLatticeKeys);
+    LatticeSpec lattice;
+    const bool two_d = dim() == 2;
+    lattice.type = r.choice("type", kLatticeTypes, "lattice type").value_or(two_d ? "hex" : "fcc");
+    const std::string& type = lattice.type;
+    if (two_d && (type == "fcc" || type == "bcc" || type == "sc")) {
+      r.fail("type", fmt::format("'{}' is a 3D lattice, but this scenario is 2D", type),
+             "in 2D use hex, square or random");
+    }
+    if (!two_d && (type == "hex" || type == "square")) {
+      r.fail("type", fmt::format("'{}' is a 2D lattice, but this scenario is 3D", type),
+             "in 3D use fcc, bcc, sc or random");
+    }
+    std::vector<std::string> given;
+    for (const auto& key : r.keys()) {
+      if (key == "spacing" || key == "density" || key == "count") given.push_back(key);
+    }
+    if (given.empty()) {
+      r.fail_table("needs one of spacing, density or count", "for example spacing = 1.12");
+    }
+    if (given.size() > 1) {
+      r.fail_key(given[1],
+                 fmt::format("give only one of spacing, density or count (also got {})", given[0]));
+    }
+    lattice.spacing = optional_positive(r, "spacing");
+    lattice.density = optional_positive(r, "density");
+    lattice.count = r.integer("count");
+    if (lattice.count) {
+      r.check(*lattice.count > 0, "count", fmt::format("must be > 0, got {}", *lattice.count));
+    }
+    if (r.has("min_distance")) {
+      if (type != "random") r.fail_key("min_distance", "only a random lattice has a min_distance");
+      lattice.min_distance = positive(r, "min_distance", lattice.min_distance);
+    }
+    lattice.origin_point = r.vector("origin", dim()).value_or(std::vector<double>{});
+    lattice.origin = r.origin();
+    return lattice;
+  }
+
+  ImportSpec read_import(const TableReader& r) const {
+    r.allow_only(kImportKeys);
+    ImportSpec spec;
+    r.require("format", "format = \"lammps-data\" or \"extxyz\"");
+    spec.format = *r.choice("format", kImportFormats, "import format");
+    r.require("file");
+    spec.file = *r.string("file");
+    r.check(!spec.file.empty(), "file", "must not be empty");
+    std::filesystem::path path(spec.file);
+    if (path.is_relative()) path = base_dir_ / path;
+    spec.resolved_file = std::filesystem::absolute(path).lexically_normal().string();
+    std::error_code ec;
+    if (std::filesystem::is_directory(spec.resolved_file, ec)) {
+      r.fail("file", fmt::format("cannot read '{}': Is a directory", spec.file));
+    }
+    std::ifstream probe(spec.resolved_file);
+    if (!probe) {
+      r.fail("file", fmt::format("cannot read '{}': {}", spec.file, std::strerror(errno)),
+             fmt::format("looked for {}", spec.resolved_file));
+    }
+    if (r.has("species_map")) {
+      const TableReader map = r.sub("species_map");
+      for (const auto& [key, value] : map.table()) {
+        const std::string label(key.str());
+        const std::string path_of_value = map.key_path(toml_string(label));
+        const std::string name = string_of(value, path_of_value);
+        check_species(value, path_of_value, name);
+        spec.species_map.emplace(label, name);
+      }
+    }
+    spec.velocities = r.boolean("velocities").value_or(spec.velocities);
+    spec.origin = r.origin();
+    return spec;
+  }
+
+  void read_bodies() {
+    std::map<std::string, SourcePosition> seen;
+    auto tables = required_tables("body", "body");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      TableReader& r = tables[i];
+      BodySection b;
+      b.name = read_name(r, "body", fmt::format("body{}", i + 1), kBodyKeys, seen);
+      if (r.has("shape") && r.has("import")) {
+        r.fail_key("import", "a body has either a shape (with a lattice) or an import, not both");
+      }
+      if (r.has("import")) {
+        if (r.has("species")) {
+          r.fail_key("species", "an imported body takes its species from the file",
+                     "map the file's types with import.species_map");
+        }
+        if (r.has("lattice"))
+          r.fail_key("lattice", "an imported body has no lattice (only a shape has)");
+        b.import = read_import(r.sub("import"));
+      } else if (r.has("shape")) {
+        r.require("species");
+        const std::string species = *r.string("species");
+        check_species(*r.find("species"), r.key_path("species"), species);
+        b.species = species;
+        b.shape = read_shape(r.sub("shape"));
+        r.require("lattice", "for example lattice = { type = \"hex\", spacing = 1.12 }");
+        b.lattice = read_lattice(r.sub("lattice"));
+      } else {
+        r.fail_table("needs a shape (with a species and a lattice) or an import",
+                     "for example shape = { type = \"disc\", center = [0, 0], radius = 5 }");
+      }
+      b.role = r.choice("role", kRoles, "role").value_or(b.role);
+      b.velocity = r.vector("velocity", dim()).value_or(std::vector<double>(dim(), 0.0));
+      b.temperature = non_negative(r, "temperature", b.temperature);
+      if (b.role == "tool") {
+        if (!r.has("velocity")) {
+          r.fail_table("a kinematic tool needs a velocity",
+                       "velocity = [...], the velocity it moves with (zeros to hold still)");
+        }
+        b.start = non_negative(r, "start", b.start);
+        if (const auto stop = r.number("stop")) {
+          r.check(*stop > b.start, "stop",
+                  fmt::format("must be > start ({}), got {}", b.start, *stop));
+          b.stop = stop;
+        }
+      } else {
+        for (const char* key : {"start", "stop"}) {
+          if (r.has(key)) {
+            r.fail_key(key,
+                       fmt::format("only a tool (role = \"tool\") has a {} time; this body is {}",
+                                   key, b.role));
+          }
+        }
+      }
+      b.allow_overlap = r.boolean("allow_overlap").value_or(b.allow_overlap);
+      b.origin = r.origin();
+      scenario_.bodies.push_back(std::move(b));
+    }
+  }
+
+  // Common to every output: format (default the first of `formats`) and a required `every`.
+  OutputSpec read_output_spec(const TableReader& r, const Names& keys, const Names& formats,
+                              std::string_view kind) const {
+    r.allow_only(keys);
+    OutputSpec spec;
+    spec.format =
+        r.choice("format", formats, fmt::format("{} format", kind)).value_or(formats.front());
+    r.require("every", "every = 1000 (steps between outputs)");
+    spec.every = positive_integer(r, "every", 0);
+    return spec;
+  }
+
+  void read_output() {
+    OutputSection& out = scenario_.output;
+    if (!root_.has("output")) {
+      out.origin.table = top_of(file_);
+      return;
+    }
+    const TableReader r = root_.sub("output", "[output]");
+    r.allow_only(kOutputKeys);
+    out.thermo = r.integer("thermo").value_or(out.thermo);
+    r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
+            "0 logs only the first and last step");
+    for (const auto& t : r.tables("trajectory")) {
+      OutputSpec spec = read_output_spec(t, kTrajectoryKeys, kTrajectoryFormats, "trajectory");
+      spec.columns =
+          name_list(t, "columns", kTrajectoryColumns, "column", kDefaultTrajectoryColumns);
+      spec.origin = t.origin();
+      out.trajectories.push_back(std::move(spec));
+    }
+    for (const auto& t : r.tables("image")) {
+      OutputSpec spec = read_output_spec(t, kImageKeys, kImageFormats, "image");
+      spec.columns = {t.choice("color_by", kColorBy, "colour quantity").value_or("species")};
+      spec.options["colormap"] =
+          toml_string(t.choice("colormap", kColormaps, "colormap").value_or("viridis"));
+      std::vector<std::int64_t> size = {800, 600};
+      if (const auto* node = t.find("size")) {
+        const auto* array = node->as_array();
+        if (array == nullptr || array->size() != 2) {
+          t.fail("size",
+                 fmt::format("expected [width, height] in pixels, got {}",
+                             array ? fmt::format("{} values", array->size()) : describe(*node)));
+        }
+        for (std::size_t i = 0; i < 2; ++i) {
+          const std::string path = fmt::format("{}[{}]", t.key_path("size"), i);
+          size[i] = integer_of((*array)[i], path);
+          if (size[i] <= 0) fail_at((*array)[i], path, fmt::format("must be > 0, got {}", size[i]));
+        }
+      }
+      spec.options["size"] = fmt::format("[{}, {}]", size[0], size[1]);
+      spec.origin = t.origin();
+      out.images.push_back(std::move(spec));
+    }
+    for (const auto& t : r.tables("field")) {
+      OutputSpec spec = read_output_spec(t, kFieldKeys, kFieldFormats, "field");
+      spec.options["cell_size"] = toml_float(positive(t, "cell_size", 2.0));
+      spec.options["samples"] = fmt::format("{}", positive_integer(t, "samples", 1));
+      spec.columns = name_list(t, "fields", kFieldNames, "field", kFieldNames);
+      spec.origin = t.origin();
+      out.fields.push_back(std::move(spec));
+    }
+    out.origin = r.origin();
+  }
+
+  TableReader root_;
+  std::string file_;
+  std::filesystem::path base_dir_;
+  Scenario scenario_;
+};
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source_name,
+                        const std::string& base_dir, const std::vector<Override>& overrides) {
+  toml::table document;
+  try {
+    document = toml::parse(text, std::string_view(source_name));
+  } catch (const toml::parse_error& error) {
+    const auto& begin = error.source().begin;
+    throw InputError(fmt::format("TOML syntax error: {}", error.description()),
+                     {source_name, static_cast<int>(begin.line), static_cast<int>(begin.column)});
+  }
+  for (const auto& override : overrides) apply_override(document, override);
+  return Validator(document, source_name, base_dir.empty() ? "." : base_dir).run();
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(fmt::format("cannot read scenario '{}': Is a directory", path));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(fmt::format("cannot read scenario '{}': {}", path, std::strerror(errno)));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw InputError(fmt::format("cannot read scenario '{}': {}", path, std::strerror(errno)));
+  }
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  return parse_scenario(text.str(), path, base_dir, overrides);
+}
+
+}  // namespace macromd

@@ -1,0 +1,147 @@
+// to_resolved_toml: a scenario with every default written out, as a TOML file that parses back
+// to the same Scenario (a run directory's scenario.resolved.toml). Written by hand rather than
+// through toml++ so that every float keeps its exact value and its float type (`1.0`).
+#include <fmt/format.h>
+
+#include "macromd/scenario/parse.hpp"
+#include "macromd/scenario/toml_text.hpp"
+
+namespace macromd {
+
+namespace {
+
+std::string shape_text(const ShapeSpec& shape) {
+  std::string out = fmt::format("{{ type = {}", toml_string(shape.type));
+  const std::string& type = shape.type;
+  if (type == "rectangle" || type == "box") {
+    out += fmt::format(", lo = {}, hi = {}", toml_floats(shape.lo), toml_floats(shape.hi));
+  } else if (type == "disc" || type == "sphere" || type == "ring") {
+    out += fmt::format(", center = {}, radius = {}", toml_floats(shape.center),
+                       toml_float(shape.radius));
+    if (type == "ring") out += fmt::format(", inner_radius = {}", toml_float(shape.inner_radius));
+  } else if (type == "polygon") {
+    out += ", vertices = [";
+    for (std::size_t i = 0; i < shape.vertices.size(); ++i) {
+      if (i > 0) out += ", ";
+      out += toml_floats(shape.vertices[i]);
+    }
+    out += "]";
+  } else if (type == "half-space") {
+    out += fmt::format(", point = {}, normal = {}", toml_floats(shape.point),
+                       toml_floats(shape.normal));
+  } else {  // union, difference
+    out += ", parts = [";
+    for (std::size_t i = 0; i < shape.parts.size(); ++i) {
+      if (i > 0) out += ", ";
+      out += shape_text(shape.parts[i]);
+    }
+    out += "]";
+  }
+  return out + " }";
+}
+
+std::string lattice_text(const LatticeSpec& lattice) {
+  std::string out = fmt::format("{{ type = {}", toml_string(lattice.type));
+  if (lattice.spacing) out += fmt::format(", spacing = {}", toml_float(*lattice.spacing));
+  if (lattice.density) out += fmt::format(", density = {}", toml_float(*lattice.density));
+  if (lattice.count) out += fmt::format(", count = {}", *lattice.count);
+  if (lattice.type == "random") {
+    out += fmt::format(", min_distance = {}", toml_float(lattice.min_distance));
+  }
+  if (!lattice.origin_point.empty()) {
+    out += fmt::format(", origin = {}", toml_floats(lattice.origin_point));
+  }
+  return out + " }";
+}
+
+std::string import_text(const ImportSpec& spec) {
+  std::string map;
+  for (const auto& [label, species] : spec.species_map) {
+    map += fmt::format("{}{} = {}", map.empty() ? " " : ", ", toml_string(label),
+                       toml_string(species));
+  }
+  if (!map.empty()) map += ' ';
+  return fmt::format("{{ format = {}, file = {}, species_map = {{{}}}, velocities = {} }}",
+                     toml_string(spec.format), toml_string(spec.resolved_file), map,
+                     spec.velocities);
+}
+
+void append_outputs(std::string& out, std::string_view table, std::string_view columns_key,
+                    const std::vector<OutputSpec>& specs, bool single_column) {
+  for (const auto& spec : specs) {
+    out += fmt::format("\n[[output.{}]]\nformat = {}\nevery = {}\n", table,
+                       toml_string(spec.format), spec.every);
+    out +=
+        fmt::format("{} = {}\n", columns_key,
+                    single_column ? toml_string(spec.columns.at(0)) : toml_strings(spec.columns));
+    for (const auto& [key, text] : spec.options) out += fmt::format("{} = {}\n", key, text);
+  }
+}
+
+}  // namespace
+
+std::string to_resolved_toml(const Scenario& s) {
+  std::string out =
+      "# Resolved scenario: every default written out; reads back to the same scenario.\n";
+  const SimulationSection& sim = s.simulation;
+  out += fmt::format(
+      "\n[simulation]\nname = {}\ndimension = {}\nseed = {}\ntimestep = {}\nskin = {}\n"
+      "cutoff = {}\nmin_start_distance = {}\nallow_close_start = {}\n",
+      toml_string(sim.name), sim.dimension, sim.seed, toml_float(sim.timestep),
+      toml_float(sim.skin), toml_float(sim.cutoff), toml_float(sim.min_start_distance),
+      sim.allow_close_start);
+
+  out += fmt::format("\n[box]\nlo = {}\nhi = {}\nboundary = {}\n", toml_floats(s.box.lo),
+                     toml_floats(s.box.hi), toml_strings(s.box.boundary));
+
+  for (const auto& sp : s.species) {
+    out += fmt::format("\n[[species]]\nname = {}\nmass = {}\nepsilon = {}\nsigma = {}\n",
+                       toml_string(sp.name), toml_float(sp.mass), toml_float(sp.epsilon),
+                       toml_float(sp.sigma));
+  }
+
+  for (const auto& p : s.pairs) {
+    out += fmt::format("\n[[pair]]\nspecies = {}\n", toml_strings({p.a, p.b}));
+    if (p.epsilon) out += fmt::format("epsilon = {}\n", toml_float(*p.epsilon));
+    if (p.sigma) out += fmt::format("sigma = {}\n", toml_float(*p.sigma));
+    if (p.cutoff) out += fmt::format("cutoff = {}\n", toml_float(*p.cutoff));
+  }
+
+  for (const auto& st : s.stages) {
+    // The time as a comment, from the steps (not the time as written), so that the text is the
+    // same when read back and resolved again.
+    out += fmt::format("\n[[stage]]\nname = {}\nsteps = {}  # time {:.6g}\n", toml_string(st.name),
+                       st.steps, static_cast<double>(st.steps) * sim.timestep);
+    out += fmt::format("tools_move = {}\n", st.tools_move);
+    if (st.thermostat_every > 0) {
+      out += fmt::format("thermostat = {{ temperature = {}, every = {} }}\n",
+                         toml_float(st.thermostat_temperature), st.thermostat_every);
+    }
+  }
+
+  for (const auto& b : s.bodies) {
+    out += fmt::format("\n[[body]]\nname = {}\n", toml_string(b.name));
+    if (b.import) {
+      out += fmt::format("import = {}\n", import_text(*b.import));
+    } else {
+      out += fmt::format("species = {}\n", toml_string(b.species));
+      if (b.shape) out += fmt::format("shape = {}\n", shape_text(*b.shape));
+      if (b.lattice) out += fmt::format("lattice = {}\n", lattice_text(*b.lattice));
+    }
+    out += fmt::format("velocity = {}\ntemperature = {}\nrole = {}\n", toml_floats(b.velocity),
+                       toml_float(b.temperature), toml_string(b.role));
+    if (b.role == "tool") {
+      out += fmt::format("start = {}\n", toml_float(b.start));
+      if (b.stop) out += fmt::format("stop = {}\n", toml_float(*b.stop));
+    }
+    out += fmt::format("allow_overlap = {}\n", b.allow_overlap);
+  }
+
+  out += fmt::format("\n[output]\nthermo = {}\n", s.output.thermo);
+  append_outputs(out, "trajectory", "columns", s.output.trajectories, false);
+  append_outputs(out, "image", "color_by", s.output.images, true);
+  append_outputs(out, "field", "fields", s.output.fields, false);
+  return out;
+}
+
+}  // namespace macromd
