@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -215,6 +216,30 @@ TEST_F(Cli, InitWritesTheInitialConfiguration) {
 TEST_F(Cli, UnknownFileAndUnknownCommandExitTwo) {
   EXPECT_EQ(macromd("run /nonexistent/file.toml").status, 2);
   EXPECT_EQ(macromd("frobnicate").status, 2);
+}
+
+// Every malformed scenario of the parser and model-building tests, through the real binary:
+// exit status 2, a `file:line` message, and no run directory.
+TEST(BadInput, EveryMalformedScenarioExitsTwoWithoutRunDirectory) {
+  const fs::path out = fs::temp_directory_path() / "macromd_cli_bad_input_run";
+  fs::remove_all(out);
+  std::size_t files = 0;
+  for (const char* folder : {"tests/scenario/bad", "tests/engine/bad_scenarios"}) {
+    for (const auto& entry : fs::directory_iterator(fs::path(MACROMD_SOURCE_DIR) / folder)) {
+      if (entry.path().extension() != ".toml") continue;
+      ++files;
+      const Result r = macromd("run " + entry.path().string() + " --out " + out.string());
+      EXPECT_EQ(r.status, 2) << entry.path() << "\n" << r.output;
+      EXPECT_EQ(r.output.rfind("error: ", 0), 0u) << entry.path() << "\n" << r.output;
+      // Positioned in the scenario or, for a broken imported file, in that file.
+      EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(\.(toml|data|extxyz):[0-9]+)")))
+          << entry.path() << "\n"
+          << r.output;
+      EXPECT_FALSE(fs::exists(out)) << entry.path() << " left a run directory";
+      fs::remove_all(out);
+    }
+  }
+  EXPECT_GE(files, 40u);
 }
 
 TEST(Examples, EveryExampleChecksCleanly) {
