@@ -108,6 +108,10 @@ TEST_F(Cli, RunWritesACompleteRunDirectory) {
   const fs::path out = dir_ / "run1";
   const Result r = macromd("run " + scenario_ + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
+  // Not a terminal: plain progress lines, ending with the whole run's rate.
+  EXPECT_NE(r.output.find("step 300 / 300 (100.0%)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("atom-steps/s"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("\033[K"), std::string::npos) << "terminal codes in a pipe";
   EXPECT_TRUE(fs::exists(out / "scenario.resolved.toml"));
   EXPECT_TRUE(fs::exists(out / "thermo.csv"));
   EXPECT_FALSE(fs::exists(out / "thermo.csv.part"));
@@ -129,6 +133,12 @@ TEST_F(Cli, RunWritesACompleteRunDirectory) {
   for (const char* key :
        {"version", "git_commit", "command_line", "host", "start_time", "end_time", "wall_seconds"})
     EXPECT_TRUE(manifest.contains(key)) << key;
+}
+
+TEST_F(Cli, QuietPrintsNothing) {
+  const Result r = macromd("run --quiet " + scenario_ + " --out " + (dir_ / "q").string());
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, "");
 }
 
 TEST_F(Cli, ExistingRunDirectoryIsRefusedUnlessForced) {
