@@ -198,6 +198,34 @@ TEST(Fill, RandomByDensityPlacesDensityTimesAreaPoints) {
   EXPECT_EQ(p.size(), static_cast<std::size_t>(std::llround(0.5 * std::numbers::pi * 36.0)));
 }
 
+TEST(Fill, RandomKeepsMinDistanceAcrossPeriodicFaces) {
+  LatticeSpec l = lattice_spec("random");
+  l.density = 0.7;
+  l.min_distance = 0.9;
+  const Bounds<2> box = cube<2>(0, 20);
+  const Block<2> everything(box.lo, box.hi);
+  const auto p = fill_shape<2>(everything, l, box, 5, 1, {true, false});
+  ASSERT_EQ(p.size(), 280u);
+  double closest_x_image = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      Vec<2> delta = p[i] - p[j];
+      delta[0] -= 20.0 * std::round(delta[0] / 20.0);  // nearest image along periodic x
+      closest_x_image = std::min(closest_x_image, norm(delta));
+    }
+  EXPECT_GE(closest_x_image, 0.9);
+  // Without the periodic flag, some pair straddling x = 0 / 20 is closer (same seed).
+  const auto q = fill_shape<2>(everything, l, box, 5, 1);
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < q.size(); ++i)
+    for (std::size_t j = i + 1; j < q.size(); ++j) {
+      Vec<2> delta = q[i] - q[j];
+      delta[0] -= 20.0 * std::round(delta[0] / 20.0);
+      closest = std::min(closest, norm(delta));
+    }
+  EXPECT_LT(closest, 0.9);
+}
+
 TEST(Fill, BoxClipsTheShape) {
   // A disc half outside the box: the clipped fill is the unclipped one restricted to the box.
   const Ball<2> disc({{0, 5}}, 4.0);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
 
 namespace macromd {
@@ -29,6 +30,7 @@ struct Thermo {
   Vec<D> momentum{};
   std::int64_t lost = 0;
   std::int64_t neighbor_rebuilds = 0;
+  std::vector<ToolAccount<D>> tools;  // filled by the thermo log from the engine's ledger
 };
 
 // `velocity` are the whole-step velocities of the owned particles; per-particle energies and

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
 
 namespace macromd {
@@ -15,7 +16,8 @@ struct StepInfo {
   // Whole-step velocities of the owned particles (the state itself carries half-step ones).
   const std::array<std::vector<double>, D>* velocity = nullptr;
   std::int64_t neighbor_rebuilds = 0;
-  std::int64_t last_step = 0;  // the step the current run will end on
+  std::int64_t last_step = 0;            // the step the current run will end on
+  const ToolLedger<D>* tools = nullptr;  // force, work and travel of tools and fixed groups
 };
 
 template <int D>

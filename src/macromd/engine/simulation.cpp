@@ -116,7 +116,7 @@ std::array<std::vector<double>, D> Simulation<D>::whole_step_velocities() const 
 template <int D>
 void Simulation<D>::notify(std::int64_t last_step, bool with_state) {
   if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
-  StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step};
+  StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step, &tools_};
   for (const auto& o : observers_)
     if (o->due(system_.step)) o->observe(system_, info);
 }
@@ -129,6 +129,8 @@ void Simulation<D>::prepare() {
   neighbors_.rebuild(system_);
   validate_start_distances(system_, neighbors_, settings_);
   forces_.compute(system_, neighbors_, true);  // tallied: step 0 may be observed
+  tools_.open(system_);
+  tools_.start(system_, neighbors_.rebuilds());
   integrator_.start_from_whole_step(system_);
   prepared_ = true;
 }
@@ -147,10 +149,14 @@ void Simulation<D>::run(std::int64_t steps) {
   if (!ready_) setup();
   const std::int64_t last = system_.step + steps;
   while (system_.step < last) {
-    integrator_.advance(system_);          // kick with F(n), drift to n+1, reflect
+    if (!tools_.empty()) tools_.before_step(system_);
+    integrator_.advance(system_);  // kick with F(n), drift to n+1, reflect
+    if (thermostat_every_ > 0 && system_.step % thermostat_every_ == 0)
+      rescale_velocities(system_, thermostat_temperature_);
     neighbors_.update_if_needed(system_);  // Verlet list with skin; ghosts follow
     const Due due = due_at(system_.step);
     forces_.compute(system_, neighbors_, due.state);  // F(n+1); energies if observed
+    if (!tools_.empty()) tools_.after_forces(system_, integrator_.dt(), neighbors_.rebuilds());
     if (due.any) notify(last, due.state);
   }
 }

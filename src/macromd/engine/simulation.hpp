@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/engine/observer.hpp"
@@ -52,6 +53,7 @@ class Simulation {
   [[nodiscard]] System<D>& mutable_system() { return system_; }
   [[nodiscard]] const NeighborList<D>& neighbors() const { return neighbors_; }
   [[nodiscard]] const LeapFrog<D>& integrator() const { return integrator_; }
+  [[nodiscard]] const ToolLedger<D>& tools() const { return tools_; }
   [[nodiscard]] const EngineSettings& settings() const { return settings_; }
   [[nodiscard]] std::array<std::vector<double>, D> whole_step_velocities() const;
 
@@ -68,6 +70,7 @@ class Simulation {
   EngineSettings settings_;
   NeighborList<D> neighbors_;
   LeapFrog<D> integrator_;
+  ToolLedger<D> tools_;
   std::vector<std::unique_ptr<Observer<D>>> observers_;
   std::array<std::vector<double>, D> velocity_scratch_;
   bool prepared_ = false;

@@ -17,7 +17,6 @@ ThermoLog<D>::ThermoLog(std::int64_t interval, std::string csv_path, std::ostrea
   const std::string part = csv_path_ + ".part";
   csv_ = std::fopen(part.c_str(), "w");
   if (!csv_) throw RunError(fmt::format("cannot write {}: {}", part, std::strerror(errno)));
-  std::fputs((csv_header() + "\n").c_str(), csv_);
 }
 
 template <int D>
@@ -26,11 +25,16 @@ ThermoLog<D>::~ThermoLog() {
 }
 
 template <int D>
-std::string ThermoLog<D>::csv_header() {
+std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools) {
   std::string h =
       "step,time,n_particles,temperature,kinetic_energy,potential_energy,total_energy,pressure";
   for (int d = 0; d < D; ++d) h += fmt::format(",momentum_{}", kAxisName[d]);
   h += ",lost,neighbor_rebuilds";
+  for (const ToolAccount<D>& a : tools) {
+    const std::string prefix = fmt::format("{}.{}.", a.kinematic ? "tool" : "fixed", a.name);
+    for (int d = 0; d < D; ++d) h += fmt::format(",{}force_{}", prefix, kAxisName[d]);
+    if (a.kinematic) h += fmt::format(",{0}work,{0}travel,{0}penetration", prefix);
+  }
   return h;
 }
 
@@ -41,6 +45,10 @@ std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
                   t.temperature, t.kinetic_energy, t.potential_energy, t.total_energy, t.pressure);
   for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", t.momentum[d]);
   r += fmt::format(",{},{}", t.lost, t.neighbor_rebuilds);
+  for (const ToolAccount<D>& a : t.tools) {
+    for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", a.force[d]);
+    if (a.kinematic) r += fmt::format(",{:.15g},{:.15g},{:.15g}", a.work, a.travel, a.penetration);
+  }
   return r;
 }
 
@@ -48,7 +56,13 @@ template <int D>
 void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   Thermo<D> t = measure_thermo(system, *info.velocity);
   t.neighbor_rebuilds = info.neighbor_rebuilds;
+  if (info.tools) t.tools = info.tools->accounts();
   history_.push_back(t);
+  if (csv_ && !header_written_) {
+    // The tool columns are known only once the engine has opened its ledger.
+    std::fputs((csv_header(t.tools) + "\n").c_str(), csv_);
+    header_written_ = true;
+  }
   if (csv_) {
     const std::string row = csv_row(t) + "\n";
     if (std::fputs(row.c_str(), csv_) == EOF)

@@ -4,7 +4,9 @@
 //
 // thermo.csv columns (reduced units, energies per particle):
 //   step, time, n_particles, temperature, kinetic_energy, potential_energy, total_energy,
-//   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds
+//   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds,
+//   then per tool  tool.<name>.force_x, .force_y[, .force_z], .work, .travel, .penetration
+//   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
 #include <cstdio>
@@ -30,7 +32,7 @@ class ThermoLog final : public Observer<D> {
   [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
   // Printed before each table line (e.g. to clear a live progress line).
   void set_table_line_prefix(std::string prefix) { line_prefix_ = std::move(prefix); }
-  [[nodiscard]] static std::string csv_header();
+  [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools);
   [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
 
  private:
@@ -39,6 +41,7 @@ class ThermoLog final : public Observer<D> {
   std::ostream* table_;
   std::int64_t rows_printed_ = 0;
   std::string line_prefix_;
+  bool header_written_ = false;
   std::vector<Thermo<D>> history_;
 };
 

@@ -161,10 +161,37 @@ class CellHash {
   std::unordered_map<Key, std::vector<std::size_t>, KeyHash> cells_;
 };
 
+// Whether r, or one of its images across the periodic faces it is near, has an accepted
+// point within `distance`.
+template <int D>
+bool too_close(const CellHash<D>& cells, const Vec<D>& r, double distance,
+               const std::vector<Vec<D>>& points, const Bounds<D>& clip,
+               const std::array<bool, D>& periodic) {
+  // Image shifts per axis: none, or one box length towards the far face when r is near a face.
+  std::array<double, D> shift{};
+  for (int d = 0; d < D; ++d) {
+    const double length = clip.hi[d] - clip.lo[d];
+    if (!periodic[d] || !std::isfinite(length)) continue;
+    if (r[d] - clip.lo[d] < distance) shift[d] = length;
+    if (clip.hi[d] - r[d] < distance) shift[d] = -length;
+  }
+  for (int code = 0; code < (1 << D); ++code) {
+    Vec<D> image = r;
+    bool used = true;
+    for (int d = 0; d < D; ++d)
+      if (code & (1 << d)) {
+        used = used && shift[d] != 0.0;
+        image[d] += shift[d];
+      }
+    if (used && cells.has_point_closer_than(image, distance, points)) return true;
+  }
+  return false;
+}
+
 template <int D>
 std::vector<Vec<D>> fill_random(const Shape<D>& shape, const LatticeSpec& spec,
                                 const Bounds<D>& clip, const Bounds<D>& region, std::uint64_t seed,
-                                std::uint64_t stream) {
+                                std::uint64_t stream, const std::array<bool, D>& periodic) {
   const double min_distance = spec.min_distance;
   if (!(min_distance >= 0.0) || !std::isfinite(min_distance))
     throw InputError(fmt::format("lattice min_distance must be >= 0, got {}", min_distance),
@@ -213,7 +240,7 @@ std::vector<Vec<D>> fill_random(const Shape<D>& shape, const LatticeSpec& spec,
       inside = inside && clip.lo[d] <= r[d] && r[d] < clip.hi[d];
     }
     if (!inside || !shape.contains(r)) continue;
-    if (min_distance > 0.0 && cells.has_point_closer_than(r, min_distance, out)) continue;
+    if (min_distance > 0.0 && too_close<D>(cells, r, min_distance, out, clip, periodic)) continue;
     cells.insert(r, out.size());
     out.push_back(r);
     if (static_cast<std::int64_t>(out.size()) == count) return out;
@@ -228,7 +255,8 @@ std::vector<Vec<D>> fill_random(const Shape<D>& shape, const LatticeSpec& spec,
 
 template <int D>
 std::vector<Vec<D>> fill_shape(const Shape<D>& shape, const LatticeSpec& lattice,
-                               const Bounds<D>& clip, std::uint64_t seed, std::uint64_t stream) {
+                               const Bounds<D>& clip, std::uint64_t seed, std::uint64_t stream,
+                               const std::type_identity_t<std::array<bool, D>>& periodic) {
   const bool random = lattice.type == "random";
   const auto kind = crystal_kind(lattice.type);
   if (!random && !kind)
@@ -255,13 +283,15 @@ std::vector<Vec<D>> fill_shape(const Shape<D>& shape, const LatticeSpec& lattice
                      lattice.origin.of("spacing"), "min_distance sets the closest allowed pair");
 
   const Bounds<D> region = intersection(shape.bounds(), clip);
-  if (random) return fill_random(shape, lattice, clip, region, seed, stream);
+  if (random) return fill_random<D>(shape, lattice, clip, region, seed, stream, periodic);
   return fill_crystal(shape, lattice, *kind, clip, region);
 }
 
 template std::vector<Vec<2>> fill_shape<2>(const Shape<2>&, const LatticeSpec&, const Bounds<2>&,
-                                           std::uint64_t, std::uint64_t);
+                                           std::uint64_t, std::uint64_t,
+                                           const std::array<bool, 2>&);
 template std::vector<Vec<3>> fill_shape<3>(const Shape<3>&, const LatticeSpec&, const Bounds<3>&,
-                                           std::uint64_t, std::uint64_t);
+                                           std::uint64_t, std::uint64_t,
+                                           const std::array<bool, 3>&);
 
 }  // namespace macromd

@@ -29,7 +29,9 @@
 // kMaxBaseAttempts + kMaxAttemptsPerPoint * count attempts the fill gives up with an InputError:
 // random sequential placement jams near 55% (2D) / 38% (3D) coverage by discs / balls of
 // diameter min_distance, so a shape too small for the count never finishes otherwise.
+#include <array>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "macromd/core/vec.hpp"
@@ -45,9 +47,11 @@ inline constexpr std::int64_t kMaxAttemptsPerPoint = 1'000;
 // Throws InputError at the lattice's position when its type does not exist in D dimensions
 // (hex in 3D, fcc in 2D), when not exactly one of spacing, density and count is given or a
 // value is out of range, and when a random fill cannot place its points.
+// `periodic` marks the axes along which the clip (the box) is periodic: a random fill then
+// keeps min_distance across those faces too.
 template <int D>
-[[nodiscard]] std::vector<Vec<D>> fill_shape(const Shape<D>& shape, const LatticeSpec& lattice,
-                                             const Bounds<D>& clip, std::uint64_t seed,
-                                             std::uint64_t stream);
+[[nodiscard]] std::vector<Vec<D>> fill_shape(
+    const Shape<D>& shape, const LatticeSpec& lattice, const Bounds<D>& clip, std::uint64_t seed,
+    std::uint64_t stream, const std::type_identity_t<std::array<bool, D>>& periodic = {});
 
 }  // namespace macromd

@@ -1,0 +1,66 @@
+#pragma once
+// The books of the tools: for every kinematic group (a tool) and fixed group (a holder, a
+// wall of particles), the force the rest of the system exerts on it, and for tools the work
+// they have done on the system, how far they have travelled and how far since first contact.
+//
+// Work. A tool moves at prescribed velocity u; moving it by u dt changes the potential energy
+// by -F . u dt, where F is the total force on the tool's particles. Summed with the trapezoid
+// rule over each step,  W += -(F(n) + F(n+1))/2 . u(n) dt,  this is the energy the tool has
+// put into the system: total energy(t) - total energy(0) = W(t) in an otherwise isolated run
+// (tests/physics/tool_work_test.cpp checks the books close).
+//
+// Penetration. The tool's travel since the first step at which the rest of the system pushed
+// on it (a net force above the round-off of its internal forces); zero before contact.
+//
+// Sums run serially over each group's particles in index order: deterministic for any number
+// of threads.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "macromd/core/system.hpp"
+
+namespace macromd {
+
+template <int D>
+struct ToolAccount {
+  int group = 0;
+  std::string name;
+  bool kinematic = false;    // a tool; otherwise a fixed group
+  Vec<D> force{};            // on the group's particles, at the current step
+  double work = 0.0;         // by the tool on the system since the start
+  double travel = 0.0;       // distance moved since the start
+  double penetration = 0.0;  // distance moved since first contact
+  bool in_contact = false;
+};
+
+template <int D>
+class ToolLedger {
+ public:
+  // Opens an account for every kinematic and fixed group.
+  void open(const System<D>& system);
+  [[nodiscard]] bool empty() const { return accounts_.empty(); }
+
+  // Records each tool's velocity for the step about to be taken (before the drift).
+  void before_step(const System<D>& system);
+  // After F(n+1) is known: new forces, and the step's work and travel. `rebuilds` tells when
+  // the particle order changed.
+  void after_forces(const System<D>& system, double dt, std::int64_t rebuilds);
+  // Forces at the start, before any step.
+  void start(const System<D>& system, std::int64_t rebuilds);
+
+  [[nodiscard]] const std::vector<ToolAccount<D>>& accounts() const { return accounts_; }
+
+ private:
+  void refresh_members(const System<D>& system, std::int64_t rebuilds);
+  // Total force on an account's particles; `touched` says whether it exceeds round-off.
+  [[nodiscard]] Vec<D> force_on(const System<D>& system, std::size_t account, bool* touched) const;
+
+  std::vector<ToolAccount<D>> accounts_;
+  std::vector<std::vector<std::uint32_t>> members_;  // particle indices per account
+  std::vector<Vec<D>> step_velocity_;
+  std::int64_t members_at_rebuild_ = -1;
+  std::size_t members_for_n_ = 0;
+};
+
+}  // namespace macromd

@@ -1,0 +1,174 @@
+// Tools and fixed groups (group motion rules) and the books of a tool: a fixed group never
+// moves, a kinematic group moves exactly as prescribed, and the work a tool does equals the
+// energy the rest of the system gains. Also: the stage thermostat holds its temperature.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "macromd/engine/build_model.hpp"
+#include "macromd/io/thermo_log.hpp"
+#include "macromd/scenario/parse.hpp"
+
+namespace macromd {
+namespace {
+
+// A 2D slab on a fixed base, and a tool above it moving down from t = 0.5 until t = 20.
+const char* kPress = R"(
+[simulation]
+dimension = 2
+seed = 11
+timestep = 0.005
+[[stage]]
+steps = 4000
+[box]
+hi = [40.32, 30.0]
+boundary = ["periodic", "reflecting"]
+[[species]]
+name = "soft"
+[[species]]
+name = "hard"
+mass = 4.0
+epsilon = 4.0
+[[body]]
+name = "base"
+species = "hard"
+role = "fixed"
+shape = { type = "rectangle", lo = [0.0, 0.0], hi = [40.32, 3.0] }
+lattice = { type = "hex", spacing = 1.12 }
+[[body]]
+name = "slab"
+species = "soft"
+temperature = 0.05
+shape = { type = "rectangle", lo = [0.0, 3.88], hi = [40.32, 14.0] }
+lattice = { type = "hex", spacing = 1.12 }
+[[body]]
+name = "tool"
+species = "hard"
+role = "tool"
+velocity = [0.0, -0.4]
+start = 0.5
+stop = 20.0
+shape = { type = "rectangle", lo = [15.0, 17.0], hi = [25.0, 20.0] }
+lattice = { type = "hex", spacing = 1.12 }
+)";
+
+struct PressRun {
+  std::vector<Thermo<2>> thermo;
+  std::map<std::int64_t, Vec<2>> start, end;  // id -> position
+  std::map<std::int64_t, int> group;
+};
+
+PressRun run_press(double dt, std::int64_t steps) {
+  Scenario s =
+      parse_scenario(kPress, "press.toml", std::filesystem::temp_directory_path().string());
+  s.simulation.timestep = dt;
+  Model<2> model = build_model<2>(s);
+  PressRun out;
+  const auto& p0 = model.system.particles;
+  for (std::size_t i = 0; i < p0.n_local(); ++i) {
+    out.start[p0.id[i]] = p0.position(i);
+    out.group[p0.id[i]] = p0.group[i];
+  }
+  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
+  auto log = std::make_unique<ThermoLog<2>>(steps / 20, "", nullptr);
+  const ThermoLog<2>* thermo = log.get();
+  sim.add_observer(std::move(log));
+  sim.setup();
+  sim.run(steps);
+  out.thermo = thermo->history();
+  const auto& p = sim.system().particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) out.end[p.id[i]] = p.position(i);
+  return out;
+}
+
+TEST(Tools, FixedGroupNeverMovesAndToolMovesExactlyAsPrescribed) {
+  const PressRun r = run_press(0.005, 3000);  // t = 15: the tool has moved 0.4 * 14.5 = 5.8
+  std::size_t fixed = 0, tools = 0;
+  for (const auto& [id, x0] : r.start) {
+    const Vec<2>& x = r.end.at(id);
+    if (r.group.at(id) == 0) {
+      EXPECT_EQ(x, x0) << "fixed particle " << id << " moved";
+      ++fixed;
+    } else if (r.group.at(id) == 2) {
+      EXPECT_EQ(x[0], x0[0]) << "tool particle " << id;
+      EXPECT_NEAR(x[1], x0[1] - 0.4 * 14.5, 1e-11) << "tool particle " << id;
+      ++tools;
+    }
+  }
+  EXPECT_GT(fixed, 100u);
+  EXPECT_GT(tools, 30u);
+  const ToolAccount<2>& tool = r.thermo.back().tools.at(1);
+  EXPECT_EQ(tool.name, "tool");
+  EXPECT_NEAR(tool.travel, 5.8, 1e-9);
+  // The tool starts 3 above the slab, which it feels from within the 2.5 cutoff: contact after
+  // about half a length unit of travel, so penetration is most of the travel but not all.
+  EXPECT_GT(tool.penetration, 3.0);
+  EXPECT_LT(tool.penetration, tool.travel);
+  EXPECT_GT(tool.force[1], 0.0) << "the slab pushes back on the tool, along +y";
+}
+
+// Energy gained by the system equals the tool's work, with an error that shrinks as dt^2.
+TEST(Tools, WorkDoneByToolEqualsEnergyGainedAndConvergesWithTimestep) {
+  std::vector<double> mismatch;
+  for (const double dt : {0.005, 0.0025}) {
+    const auto steps = static_cast<std::int64_t>(std::llround(16.0 / dt));
+    const PressRun r = run_press(dt, steps);
+    // From the first row with the tool moving (t >= 0.5), so that its own constant kinetic
+    // energy is in both totals.
+    const Thermo<2>* first = nullptr;
+    for (const Thermo<2>& t : r.thermo)
+      if (!first && t.time >= 0.5 + 1e-9) first = &t;
+    ASSERT_NE(first, nullptr);
+    const Thermo<2>& last = r.thermo.back();
+    const double gained = (last.total_energy - first->total_energy) * static_cast<double>(last.n);
+    const double work = last.tools.at(1).work - first->tools.at(1).work;
+    EXPECT_GT(work, 50.0) << "the tool did hardly any work: the test would prove nothing";
+    mismatch.push_back(std::abs(gained - work) / work);
+  }
+  EXPECT_LT(mismatch[0], 5e-4);
+  EXPECT_LT(mismatch[1], mismatch[0] / 3.0) << "error should fall as dt^2";
+}
+
+TEST(Thermostat, VelocityRescalingHoldsTheStageTemperature) {
+  Scenario s = parse_scenario(R"(
+[simulation]
+dimension = 2
+seed = 5
+[[stage]]
+steps = 3000
+thermostat = { temperature = 0.45, every = 5 }
+[box]
+hi = [40.0, 40.0]
+[[species]]
+name = "a"
+[[body]]
+name = "liquid"
+species = "a"
+temperature = 1.0
+shape = { type = "rectangle", lo = [0.0, 0.0], hi = [40.0, 40.0] }
+lattice = { type = "random", density = 0.7, min_distance = 0.9 }
+)",
+                              "thermostat.toml", std::filesystem::temp_directory_path().string());
+  Model<2> model = build_model<2>(s);
+  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
+  auto log = std::make_unique<ThermoLog<2>>(50, "", nullptr);
+  const ThermoLog<2>* thermo = log.get();
+  sim.add_observer(std::move(log));
+  sim.set_thermostat(0.45, 5);
+  sim.setup();
+  sim.run(3000);
+  double mean = 0.0;
+  int rows = 0;
+  for (const Thermo<2>& t : thermo->history())
+    if (t.step >= 1500) {
+      mean += t.temperature;
+      ++rows;
+    }
+  mean /= rows;
+  EXPECT_NEAR(mean, 0.45, 0.45 * 0.03);
+}
+
+}  // namespace
+}  // namespace macromd
