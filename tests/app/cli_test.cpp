@@ -198,6 +198,35 @@ TEST_F(Cli, InputErrorFoundWhileBuildingExitsTwoWithoutRunDirectory) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(Cli, TrajectoryOutputsOfTheScenarioAreWritten) {
+  const fs::path out = dir_ / "traj";
+  const Result r = macromd(
+      "run --quiet " + scenario_ + " --out " + out.string() +
+      " --set 'output.trajectory=[{format=\"extxyz\", every=100}, {format=\"vtu\", every=150}, "
+      "{format=\"lammps-dump\", every=300, columns=[\"id\", \"species\", \"position\", "
+      "\"force\"]}]'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string xyz = read_file(out / "trajectory.extxyz");
+  EXPECT_EQ(std::count(xyz.begin(), xyz.end(), '\n') > 0, true);
+  EXPECT_NE(xyz.find("Step=300"), std::string::npos);
+  for (const char* file : {"trajectory.dump", "trajectory.pvd", "trajectory/frame_000000.vtu",
+                           "trajectory/frame_000150.vtu", "trajectory/frame_000300.vtu"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  EXPECT_FALSE(fs::exists(out / "trajectory.extxyz.part"));
+}
+
+TEST_F(Cli, UnavailableOutputsAreRefusedBeforeAnythingIsWritten) {
+  const fs::path out = dir_ / "never";
+  for (const char* set : {"'output.trajectory=[{format=\"h5md\", every=10}]'",
+                          "'output.trajectory=[{every=10, columns=[\"coordination\"]}]'"}) {
+    const Result r =
+        macromd("run " + scenario_ + " --out " + out.string() + " --set " + std::string(set));
+    EXPECT_EQ(r.status, 2) << set << "\n" << r.output;
+    EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 TEST_F(Cli, CheckReportsBodiesPairsMemoryAndTimePerStep) {
   const Result r = macromd("check " + scenario_);
   ASSERT_EQ(r.status, 0) << r.output;

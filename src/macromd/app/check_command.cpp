@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/engine/build_model.hpp"
@@ -28,6 +29,7 @@ std::size_t engine_bytes(const Simulation<D>& sim) {
 
 template <int D>
 int check_scenario(const Scenario& scenario) {
+  validate_outputs(scenario);
   Model<D> model = build_model<D>(scenario);
   const System<D>& system = model.system;
   fmt::print("scenario {} ('{}'): {}D, seed {}, timestep {}\n", scenario.file,

@@ -10,6 +10,7 @@
 
 #include "macromd/app/commands.hpp"
 #include "macromd/app/manifest.hpp"
+#include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
 #include "macromd/app/run_directory.hpp"
 #include "macromd/app/scenario_loading.hpp"
@@ -17,12 +18,14 @@
 #include "macromd/engine/build_model.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/thermo_log.hpp"
+#include "macromd/io/trajectory_factory.hpp"
 
 namespace macromd {
 namespace {
 
 template <int D>
 int run_scenario(const Scenario& scenario, const RunOptions& options) {
+  validate_outputs(scenario);
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
@@ -63,6 +66,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   auto thermo = std::make_unique<ThermoLog<D>>(scenario.output.thermo, in_dir("thermo.csv"),
                                                options.quiet ? nullptr : &std::cout);
   thermo->set_final_step(last_step);
+  for (const OutputSpec& spec : scenario.output.trajectories) {
+    auto writer = make_trajectory_writer<D>(spec, dir);
+    writer->set_final_step(last_step);
+    sim.add_observer(std::move(writer));
+  }
   if (terminal && isatty(fileno(stdout))) thermo->set_table_line_prefix("\r\033[K");
   sim.add_observer(std::move(thermo));
 
@@ -104,7 +112,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (status != 0) {
     std::cerr << "error: " << manifest.error << "\n"
               << "the run stopped at step " << sim.system().step << "; " << dir
-              << " holds what was written so far (thermo.csv.part)\n";
+              << " holds what was written so far (files still named .part are incomplete)\n";
     return status;
   }
   if (!options.quiet)
