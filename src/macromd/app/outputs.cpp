@@ -7,6 +7,7 @@
 #include "macromd/core/error.hpp"
 #include "macromd/io/trajectory_columns.hpp"
 #include "macromd/io/trajectory_factory.hpp"
+#include "macromd/render/snapshot_observer.hpp"
 
 namespace macromd {
 
@@ -18,6 +19,18 @@ void validate_outputs(const Scenario& scenario) {
     if (!files.insert(file).second)
       throw InputError(fmt::format("two trajectory outputs write {}", file), spec.origin.table,
                        "give one of them another format or file");
+  }
+  // Defined in the language already, written by the fields issue's averager: refused rather
+  // than silently ignored.
+  for (const OutputSpec& spec : scenario.output.fields)
+    throw InputError("field outputs ([[output.field]]) are not available yet", spec.origin.table,
+                     "remove the section; cell-averaged fields arrive with the fields work");
+  std::set<std::string> image_dirs;
+  for (const OutputSpec& spec : scenario.output.images) {
+    const ImageSettings settings = read_image_settings(spec, scenario.simulation.dimension);
+    if (!image_dirs.insert(settings.directory).second)
+      throw InputError(fmt::format("two image outputs write into {}/", settings.directory),
+                       spec.origin.table, "give one of them another directory");
   }
 }
 

@@ -19,6 +19,7 @@
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
+#include "macromd/render/snapshot_observer.hpp"
 
 namespace macromd {
 namespace {
@@ -68,6 +69,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   thermo->set_final_step(last_step);
   for (const OutputSpec& spec : scenario.output.trajectories) {
     auto writer = make_trajectory_writer<D>(spec, dir);
+    writer->set_final_step(last_step);
+    sim.add_observer(std::move(writer));
+  }
+  for (const OutputSpec& spec : scenario.output.images) {
+    auto writer = make_image_writer<D>(spec, dir, scenario.simulation.name);
     writer->set_final_step(last_step);
     sim.add_observer(std::move(writer));
   }
