@@ -215,6 +215,19 @@ TEST_F(Cli, TrajectoryOutputsOfTheScenarioAreWritten) {
   EXPECT_FALSE(fs::exists(out / "trajectory.extxyz.part"));
 }
 
+TEST_F(Cli, ImageOutputsOfTheScenarioAreRendered) {
+  const fs::path out = dir_ / "images";
+  const Result r = macromd("run --quiet " + scenario_ + " --out " + out.string() +
+                           " --set 'output.image=[{every=150, color_by=\"speed\"}]'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* frame : {"frame_000000000.png", "frame_000000150.png", "frame_000000300.png"})
+    EXPECT_GT(fs::file_size(out / "images" / frame), 1000u) << frame;
+  const Result bad = macromd("run " + scenario_ + " --out " + (dir_ / "never").string() +
+                             " --set 'output.image=[{every=10, colormap=\"rainbow\"}]'");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
+}
+
 TEST_F(Cli, UnavailableOutputsAreRefusedBeforeAnythingIsWritten) {
   const fs::path out = dir_ / "never";
   for (const char* set : {"'output.trajectory=[{format=\"h5md\", every=10}]'",
