@@ -170,8 +170,10 @@ std::vector<Seed<D>> fill_body(const Scenario& scenario, const BodySection& body
                                    body.name, describe(extent), describe(box_bounds)),
                        body.shape->origin.table, "move or shrink the shape, or enlarge the box");
   }
-  const std::vector<Vec<D>> points =
-      fill_shape(shape, *body.lattice, box_bounds, scenario.simulation.seed, body_index + 1);
+  std::array<bool, D> periodic;
+  for (int d = 0; d < D; ++d) periodic[d] = box.periodic(d);
+  const std::vector<Vec<D>> points = fill_shape(shape, *body.lattice, box_bounds,
+                                                scenario.simulation.seed, body_index + 1, periodic);
   std::vector<Seed<D>> out;
   out.reserve(points.size());
   const int species = pairs.find(body.species);
