@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "macromd/scenario/parse.hpp"
 
@@ -191,6 +193,150 @@ lattice = { type = "fcc", density = 0.8 }
   EXPECT_EQ(ab.cutoff, 4.5);  // 3 sigma_ab
   EXPECT_EQ(m.system.pairs(1, 1).epsilon, 4.0);
   EXPECT_EQ(m.system.pairs(1, 1).cutoff, 6.0);
+}
+
+// Two square-lattice plates 2.1 apart, the lower one with bonds; the lattice closes across the
+// periodic x faces (39.6 = 36 x 1.1).
+const char* kPlates = R"(
+[simulation]
+dimension = 2
+[[stage]]
+steps = 1
+[box]
+hi = [39.6, 40.0]
+boundary = ["periodic", "reflecting"]
+[[species]]
+name = "a"
+[[species]]
+name = "b"
+mass = 2.0
+[[body]]
+name = "sheet"
+species = "a"
+shape = { type = "rectangle", lo = [0.0, 10.0], hi = [39.6, 13.0] }
+lattice = { type = "square", spacing = 1.1 }
+bonds = { factor = 1.5, stiffness = 30.0, damping = 0.2, break_strain = 0.3, exclude_lj = false }
+[[body]]
+name = "top"
+species = "b"
+shape = { type = "rectangle", lo = [0.0, 14.3], hi = [39.6, 16.0] }
+lattice = { type = "square", spacing = 1.1 }
+)";
+
+TEST(BuildModel, BondsJoinTheLatticeNeighboursOfTheirOwnBodyAcrossPeriodicFaces) {
+  const Model<2> m = build_model<2>(parse(kPlates));
+  ASSERT_EQ(m.bodies.size(), 2u);
+  EXPECT_EQ(m.bodies[0].particles, 36u * 3);
+  // Rows (36 x 3, closed through the x faces), columns (36 x 2) and both diagonals of each of
+  // the 36 x 2 cells.
+  EXPECT_EQ(m.bodies[0].bonds, 36u * 3 + 36u * 2 + 2u * 36 * 2);
+  EXPECT_EQ(m.bodies[1].bonds, 0u);
+  ASSERT_EQ(m.system.bonds.size(), m.bodies[0].bonds);
+  for (const Bond& b : m.system.bonds) {
+    EXPECT_LE(b.b, static_cast<std::int64_t>(m.bodies[0].particles));  // ids of the sheet
+    EXPECT_LT(b.a, b.b);
+    EXPECT_TRUE(std::abs(b.rest_length - 1.1) < 1e-12 ||
+                std::abs(b.rest_length - 1.1 * std::sqrt(2.0)) < 1e-12)
+        << b.rest_length;
+    EXPECT_EQ(b.stiffness, 30.0);
+    EXPECT_EQ(b.damping, 0.2);
+    EXPECT_EQ(b.break_strain, 0.3);
+    EXPECT_FALSE(b.exclude_lj);
+    EXPECT_FALSE(b.broken);
+  }
+  EXPECT_EQ(m.system.particles.n_local(), 36u * 3 + 36u * 2);
+  // The pair loop, then the springs; no field was asked for.
+  ASSERT_EQ(m.forces.terms().size(), 2u);
+  EXPECT_EQ(m.forces.terms()[0]->name(), "pair");
+  EXPECT_EQ(m.forces.terms()[1]->name(), "bonds");
+}
+
+TEST(BuildModel, BondsStopAtANonPeriodicFace) {
+  std::string text = kPlates;
+  text.replace(text.find("[\"periodic\", \"reflecting\"]"), 26, "\"reflecting\"");
+  const Model<2> m = build_model<2>(parse(text));
+  EXPECT_EQ(m.bodies[0].bonds, 35u * 3 + 36u * 2 + 2u * 35 * 2);
+}
+
+TEST(BuildModel, WithoutBondsOrFieldsOnlyThePairTermIsMade) {
+  std::string text = kPlates;
+  const std::size_t from = text.find("bonds = {");
+  text.erase(from, text.find('\n', from) + 1 - from);
+  const Model<2> m = build_model<2>(parse(text));
+  EXPECT_TRUE(m.system.bonds.empty());
+  EXPECT_EQ(m.bodies[0].bonds, 0u);
+  ASSERT_EQ(m.forces.terms().size(), 1u);
+  EXPECT_EQ(m.forces.terms()[0]->name(), "pair");
+}
+
+// Forces at step 0 by particle id.
+std::map<std::int64_t, Vec<2>> start_forces(const Scenario& scenario) {
+  Model<2> model = build_model<2>(scenario);
+  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
+  prepare_from_scenario(sim, scenario);
+  std::map<std::int64_t, Vec<2>> f;
+  const auto& p = sim.system().particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) f[p.id[i]] = p.force(i);
+  return f;
+}
+
+TEST(BuildModel, GravityAndDragActOnTheirSelection) {
+  const std::string fields = R"(
+[[gravity]]
+g = [0.0, -1.5]
+bodies = ["top"]
+[[gravity]]
+g = [0.5, 0.0]
+species = ["a"]
+[[drag]]
+gamma = 0.7
+)";
+  const Model<2> m = build_model<2>(parse(std::string(kPlates) + fields));
+  ASSERT_EQ(m.forces.terms().size(), 5u);
+  EXPECT_EQ(m.forces.terms()[2]->name(), "gravity");
+  EXPECT_EQ(m.forces.terms()[3]->name(), "gravity");
+  EXPECT_EQ(m.forces.terms()[4]->name(), "drag");
+
+  const auto without = start_forces(parse(kPlates));
+  const auto with = start_forces(parse(std::string(kPlates) + fields));
+  ASSERT_EQ(with.size(), without.size());
+  const auto sheet = static_cast<std::int64_t>(m.bodies[0].particles);
+  for (const auto& [id, f] : with) {
+    // At rest: no drag. The sheet (species a, m = 1) gets only the second gravity, the top
+    // (species b, m = 2) only the first.
+    const Vec<2> expected = id <= sheet ? Vec<2>{{0.5, 0.0}} : Vec<2>{{0.0, -3.0}};
+    EXPECT_NEAR(f[0] - without.at(id)[0], expected[0], 1e-12) << id;
+    EXPECT_NEAR(f[1] - without.at(id)[1], expected[1], 1e-12) << id;
+  }
+}
+
+std::string build_error(const std::string& text) {
+  try {
+    (void)build_model<2>(parse(text));
+  } catch (const InputError& e) {
+    return e.formatted();
+  }
+  return "(no error)";
+}
+
+TEST(BuildModel, BondsReachingHalfAPeriodicBoxAreRefusedAtTheirFactor) {
+  std::string text = kPlates;
+  for (const char* hi : {"hi = [39.6, 40.0]", "hi = [39.6, 13.0]", "hi = [39.6, 16.0]"})
+    text.replace(text.find(hi), 11, "hi = [6.6,");
+  text.replace(text.find("factor = 1.5"), 12, "factor = 3.1");
+  const std::string message = build_error(text);
+  EXPECT_EQ(message.rfind("test.toml:19:", 0), 0u) << message;  // at bonds.factor
+  EXPECT_NE(message.find("bonds of body 'sheet' reach 3.41"), std::string::npos) << message;
+  EXPECT_NE(message.find("half the periodic box along x (3.3)"), std::string::npos) << message;
+}
+
+TEST(BuildModel, BondsOfABodyOfOneParticleAreRefused) {
+  std::string text = kPlates;
+  text.replace(text.find("lo = [0.0, 10.0], hi = [39.6, 13.0]"), 35,
+               "lo = [0.0, 10.0], hi = [1.0, 11.0]");
+  EXPECT_NE(build_error(text).find("body 'sheet' has bonds but a single particle"),
+            std::string::npos)
+      << build_error(text);
 }
 
 }  // namespace

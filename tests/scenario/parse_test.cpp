@@ -152,6 +152,25 @@ TEST(ParseScenario, CompleteScenarioHasEveryValueAsWritten) {
   EXPECT_EQ(s.bodies[3].lattice->type, "square");
   EXPECT_EQ(s.bodies[3].lattice->density, 0.9);
 
+  ASSERT_TRUE(s.bodies[3].bonds.has_value());
+  const BondSpec& bonds = *s.bodies[3].bonds;
+  EXPECT_EQ(bonds.factor, 1.3);
+  EXPECT_EQ(bonds.stiffness, 50.0);
+  EXPECT_EQ(bonds.damping, 0.5);
+  EXPECT_EQ(bonds.break_strain, 0.2);
+  EXPECT_FALSE(bonds.exclude_lj);
+  EXPECT_FALSE(s.bodies[0].bonds.has_value());
+  ASSERT_EQ(s.gravity.size(), 2u);
+  EXPECT_EQ(s.gravity[0].g, (Vec{0, -0.5}));
+  EXPECT_EQ(s.gravity[0].select.species, (Names{"metal"}));
+  EXPECT_EQ(s.gravity[0].select.bodies, (Names{"slab", "body4"}));
+  EXPECT_EQ(s.gravity[1].g, (Vec{0.1, 0}));
+  EXPECT_TRUE(s.gravity[1].select.species.empty());
+  EXPECT_TRUE(s.gravity[1].select.bodies.empty());
+  ASSERT_EQ(s.drag.size(), 1u);
+  EXPECT_EQ(s.drag[0].gamma, 0.25);
+  EXPECT_EQ(s.drag[0].select.bodies, (Names{"slab"}));
+
   EXPECT_EQ(s.output.thermo, 50);
   ASSERT_EQ(s.output.trajectories.size(), 2u);
   EXPECT_EQ(s.output.trajectories[0].format, "lammps-dump");
@@ -211,10 +230,34 @@ TEST(ParseScenario, OmittedKeysTakeTheirDefaults) {
   EXPECT_EQ(b.start, 0.0);
   EXPECT_FALSE(b.stop.has_value());
   EXPECT_FALSE(b.allow_overlap);
+  EXPECT_FALSE(b.bonds.has_value());
+  EXPECT_TRUE(s.gravity.empty());
+  EXPECT_TRUE(s.drag.empty());
   EXPECT_EQ(s.output.thermo, 100);
   EXPECT_TRUE(s.output.trajectories.empty());
   EXPECT_TRUE(s.output.images.empty());
   EXPECT_TRUE(s.output.fields.empty());
+}
+
+TEST(ParseScenario, BondsTakeTheirDefaults) {
+  const Scenario s = parse_scenario(with_basics(R"(
+[[body]]
+species = "metal"
+shape = { type = "rectangle", lo = [0, 0], hi = [10, 10] }
+lattice = { type = "square", spacing = 1.0 }
+bonds = { stiffness = 20 }
+[[gravity]]
+g = [0, -1]
+)"),
+                                    "s.toml", kData);
+  ASSERT_TRUE(s.bodies[0].bonds.has_value());
+  EXPECT_EQ(s.bodies[0].bonds->factor, 1.2);
+  EXPECT_EQ(s.bodies[0].bonds->stiffness, 20.0);
+  EXPECT_EQ(s.bodies[0].bonds->damping, 0.0);
+  EXPECT_FALSE(s.bodies[0].bonds->break_strain.has_value());
+  EXPECT_TRUE(s.bodies[0].bonds->exclude_lj);
+  ASSERT_EQ(s.gravity.size(), 1u);
+  EXPECT_EQ(s.gravity[0].g, (Vec{0, -1}));
 }
 
 TEST(ParseScenario, ThreeDimensionalShapesAndLattices) {

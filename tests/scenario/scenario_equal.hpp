@@ -103,6 +103,27 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.start, y.start);
     EXPECT_EQ(x.stop, y.stop);
     EXPECT_EQ(x.allow_overlap, y.allow_overlap);
+    ASSERT_EQ(x.bonds.has_value(), y.bonds.has_value());
+    if (x.bonds) {
+      EXPECT_EQ(x.bonds->factor, y.bonds->factor);
+      EXPECT_EQ(x.bonds->stiffness, y.bonds->stiffness);
+      EXPECT_EQ(x.bonds->damping, y.bonds->damping);
+      EXPECT_EQ(x.bonds->break_strain, y.bonds->break_strain);
+      EXPECT_EQ(x.bonds->exclude_lj, y.bonds->exclude_lj);
+    }
+  }
+
+  ASSERT_EQ(a.gravity.size(), b.gravity.size());
+  for (std::size_t i = 0; i < a.gravity.size(); ++i) {
+    EXPECT_EQ(a.gravity[i].g, b.gravity[i].g);
+    EXPECT_EQ(a.gravity[i].select.species, b.gravity[i].select.species);
+    EXPECT_EQ(a.gravity[i].select.bodies, b.gravity[i].select.bodies);
+  }
+  ASSERT_EQ(a.drag.size(), b.drag.size());
+  for (std::size_t i = 0; i < a.drag.size(); ++i) {
+    EXPECT_EQ(a.drag[i].gamma, b.drag[i].gamma);
+    EXPECT_EQ(a.drag[i].select.species, b.drag[i].select.species);
+    EXPECT_EQ(a.drag[i].select.bodies, b.drag[i].select.bodies);
   }
 
   EXPECT_EQ(a.output.thermo, b.output.thermo);

@@ -1,9 +1,11 @@
 #pragma once
-// The state of a simulation at one instant: box, species, groups and particles, plus the clock.
-// Nothing here knows how it is integrated or written.
+// The state of a simulation at one instant: box, species, groups, particles and the bonds
+// between them, plus the clock. Nothing here knows how it is integrated or written.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "macromd/core/bond.hpp"
 #include "macromd/core/box.hpp"
 #include "macromd/core/group.hpp"
 #include "macromd/core/particles.hpp"
@@ -17,10 +19,17 @@ struct System {
   PairTable pairs;
   std::vector<Group<D>> groups{Group<D>{}};
   Particles<D> particles;
+  std::vector<Bond> bonds;  // springs between particle ids (force/bond_force.hpp)
 
   std::int64_t step = 0;  // positions are at this whole step
   double time = 0.0;      // step * dt summed over stages
   std::int64_t lost = 0;  // particles removed through open faces so far
+
+  // Bonds that have broken so far (they stay in `bonds`, marked, and exert nothing).
+  [[nodiscard]] std::size_t broken_bonds() const {
+    return static_cast<std::size_t>(
+        std::count_if(bonds.begin(), bonds.end(), [](const Bond& b) { return b.broken; }));
+  }
 };
 
 }  // namespace macromd

@@ -8,10 +8,14 @@
 #include <memory>
 
 #include "macromd/core/error.hpp"
+#include "macromd/force/bond_force.hpp"
+#include "macromd/force/drag.hpp"
+#include "macromd/force/gravity.hpp"
 #include "macromd/force/lennard_jones.hpp"
 #include "macromd/force/pair_force.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_data.hpp"
+#include "macromd/scene/bonds.hpp"
 #include "macromd/scene/fill.hpp"
 #include "macromd/scene/shape.hpp"
 #include "macromd/scene/velocities.hpp"
@@ -181,6 +185,62 @@ std::vector<Seed<D>> fill_body(const Scenario& scenario, const BodySection& body
   return out;
 }
 
+// The bonds of particles [first, last) of `body` (scene/bonds.hpp), checked against the box.
+template <int D>
+std::vector<Bond> make_bonds(const Scenario& scenario, const BodySection& body,
+                             const System<D>& system, std::size_t first, std::size_t last) {
+  const BondSpec& spec = *body.bonds;
+  const SourcePosition where = spec.origin.of("factor");
+  const double spacing = nearest_neighbour_spacing(system.particles, first, last, system.box);
+  if (!(spacing > 0.0))
+    throw InputError(fmt::format("body '{}' has bonds but {}", body.name,
+                                 last - first < 2 ? "a single particle"
+                                                  : "its particles sit on top of each other"),
+                     spec.origin.table);
+  const double reach = spec.factor * spacing;
+  for (int d = 0; d < D; ++d)
+    if (system.box.periodic(d) && reach >= 0.5 * system.box.length(d))
+      throw InputError(
+          fmt::format("bonds of body '{}' reach {:.4g} (factor {} x spacing {:.4g}), not less "
+                      "than half the periodic box along {} ({})",
+                      body.name, reach, spec.factor, spacing, kAxisName[d],
+                      0.5 * system.box.length(d)),
+          where, "use a smaller factor or a larger box");
+  Bond prototype;
+  prototype.stiffness = spec.stiffness;
+  prototype.damping = spec.damping;
+  if (spec.break_strain) prototype.break_strain = *spec.break_strain;
+  prototype.exclude_lj = spec.exclude_lj;
+  std::vector<Bond> bonds =
+      bond_neighbours(system.particles, first, last, system.box, reach, prototype);
+  // A bond across a periodic face reaches its partner through the ghost layer, cutoff + skin
+  // wide (bond_force.hpp). The body's ids are consecutive from p.id[first].
+  const double layer = system.pairs.max_cutoff() + scenario.simulation.skin;
+  const auto& p = system.particles;
+  for (const Bond& b : bonds) {
+    const std::size_t i = first + static_cast<std::size_t>(b.a - p.id[first]);
+    const std::size_t j = first + static_cast<std::size_t>(b.b - p.id[first]);
+    if (norm(p.position(i) - p.position(j)) > b.rest_length * (1.0 + 1e-9) &&
+        b.rest_length >= layer)
+      throw InputError(
+          fmt::format("a bond of body '{}' crosses a periodic face and is {:.4g} long, not "
+                      "shorter than the ghost layer (largest cutoff + skin = {:.4g})",
+                      body.name, b.rest_length, layer),
+          where, "use a smaller factor, or a larger skin");
+  }
+  return bonds;
+}
+
+Selection make_selection(const SelectionSpec& spec, const Scenario& scenario,
+                         const PairTable& pairs) {
+  Selection s;
+  for (const std::string& name : spec.species) s.species.push_back(pairs.find(name));
+  for (const std::string& name : spec.bodies)
+    for (std::size_t b = 0; b < scenario.bodies.size(); ++b)
+      if (scenario.bodies[b].name == name) s.groups.push_back(static_cast<int>(b));
+  return s;
+}
+
 template <int D>
 void check_timestep(const Scenario& scenario, const System<D>& system, const EngineSettings& es) {
   // The neighbour list tolerates skin/2 of motion between checks: a first step that moves a
@@ -273,10 +333,25 @@ Model<D> build_model(const Scenario& scenario) {
         if (body.role == "free") v += drift[d];
       }
     }
-    model.bodies.push_back({body.name, body.role, kept.size()});
+    std::size_t n_bonds = 0;
+    if (body.bonds) {
+      std::vector<Bond> bonds = make_bonds(scenario, body, system, first, last);
+      n_bonds = bonds.size();
+      system.bonds.insert(system.bonds.end(), bonds.begin(), bonds.end());
+    }
+    model.bodies.push_back({body.name, body.role, kept.size(), n_bonds});
   }
 
+  // Pair loop, then springs (which cancel the pair loop's LJ between bonded partners), then
+  // external fields. Without bonds there is no bond term at all.
   model.forces.add(std::make_unique<PairForce<D, LennardJones>>(system.pairs));
+  if (!system.bonds.empty()) model.forces.add(std::make_unique<BondForce<D>>(system.pairs));
+  for (const GravitySection& g : scenario.gravity)
+    model.forces.add(std::make_unique<Gravity<D>>(
+        to_vec<D>(g.g), make_selection(g.select, scenario, system.pairs)));
+  for (const DragSection& drag : scenario.drag)
+    model.forces.add(
+        std::make_unique<Drag<D>>(drag.gamma, make_selection(drag.select, scenario, system.pairs)));
   model.settings.dt = scenario.simulation.timestep;
   model.settings.skin = scenario.simulation.skin;
   model.settings.min_start_distance = scenario.simulation.min_start_distance;

@@ -1,7 +1,8 @@
 #pragma once
 // Builds what the engine runs from a scenario: the box, the pair table, one group per body
 // (with its motion rule) and the particles of every body (filled shapes or imported files),
-// then the force terms and engine settings. Every check that needs particles is made here
+// with the bonds of bodies that have them, then the force terms (pairs, bonds, gravity, drag)
+// and engine settings. Every check that needs particles is made here
 // and reported at the scenario position of the key at fault: a body outside the box, bodies
 // that overlap, a body with no particles, a cutoff too long for the box, a timestep that would
 // move a particle too far in the first step.
@@ -20,6 +21,7 @@ struct BodyReport {
   std::string name;
   std::string role;
   std::size_t particles = 0;
+  std::size_t bonds = 0;  // springs between its particles (body.bonds)
 };
 
 template <int D>

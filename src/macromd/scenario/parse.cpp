@@ -1,6 +1,7 @@
 // Validation of a scenario document (docs/scenario.md is the reference for every key checked
 // here). Sections are read in dependency order: simulation (the dimension sizes every vector),
-// box, species, pairs and stages, bodies (they name species), output.
+// box, species, pairs and stages, bodies (they name species), external fields (they name
+// species and bodies), output.
 #include "macromd/scenario/parse.hpp"
 
 #include <fmt/format.h>
@@ -27,7 +28,8 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage", "box", "species", "pair", "body", "output"};
+const Names kSections = {"simulation", "stage",   "box",  "species", "pair",
+                         "body",       "gravity", "drag", "output"};
 const Names kSimulationKeys = {"name",
                                "dimension",
                                "seed",
@@ -42,8 +44,11 @@ const Names kBoxKeys = {"lo", "hi", "boundary"};
 const Names kBoundaries = {"periodic", "reflecting", "open"};
 const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
 const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
-const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",       "velocity",
-                         "temperature", "role",    "start", "stop",    "allow_overlap"};
+const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",        "velocity",
+                         "temperature", "role",    "start", "stop",    "allow_overlap", "bonds"};
+const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj"};
+const Names kGravityKeys = {"g", "species", "bodies"};
+const Names kDragKeys = {"gamma", "species", "bodies"};
 const Names kRoles = {"free", "fixed", "tool"};
 const Names kShapeTypes = {"rectangle", "box",        "disc",  "sphere",    "ring",
                            "polygon",   "half-space", "union", "difference"};
@@ -162,6 +167,8 @@ class Validator {
     read_pairs();
     read_stages();
     read_bodies();
+    read_gravity();
+    read_drag();
     read_output();
     return std::move(scenario_);
   }
@@ -583,8 +590,75 @@ class Validator {
         }
       }
       b.allow_overlap = r.boolean("allow_overlap").value_or(b.allow_overlap);
+      if (r.has("bonds")) b.bonds = read_bonds(r.sub("bonds"));
       b.origin = r.origin();
       scenario_.bodies.push_back(std::move(b));
+    }
+  }
+
+  BondSpec read_bonds(const TableReader& r) const {
+    r.allow_only(kBondKeys);
+    r.require("stiffness", "for example stiffness = 50.0 (epsilon / sigma^2)");
+    BondSpec bonds;
+    bonds.factor = r.number("factor").value_or(bonds.factor);
+    r.check(bonds.factor > 1.0, "factor", fmt::format("must be > 1, got {}", bonds.factor),
+            "bonds join particles closer than factor x the body's spacing; 1.2 bonds nearest "
+            "neighbours");
+    bonds.stiffness = positive(r, "stiffness", bonds.stiffness);
+    bonds.damping = non_negative(r, "damping", bonds.damping);
+    if (const auto strain = r.number("break_strain")) {
+      r.check(*strain >= 0, "break_strain", fmt::format("must be >= 0, got {}", *strain),
+              "leave it out for bonds that never break");
+      bonds.break_strain = strain;
+    }
+    bonds.exclude_lj = r.boolean("exclude_lj").value_or(bonds.exclude_lj);
+    bonds.origin = r.origin();
+    return bonds;
+  }
+
+  [[nodiscard]] Names body_names() const {
+    Names names;
+    for (const auto& b : scenario_.bodies) names.push_back(b.name);
+    return names;
+  }
+
+  // species = [...] and bodies = [...] of an external field: names defined above, each once.
+  SelectionSpec read_selection(const TableReader& r) const {
+    SelectionSpec select;
+    select.species = name_list(r, "species", species_names(), "species", {});
+    select.bodies = name_list(r, "bodies", body_names(), "body", {});
+    return select;
+  }
+
+  void read_gravity() {
+    for (const auto& r : root_.tables("gravity")) {
+      r.allow_only(kGravityKeys);
+      r.require("g", dim() == 2 ? "for example g = [0, -1]" : "for example g = [0, 0, -1]");
+      const auto* array = r.find("g")->as_array();
+      if (array != nullptr && array->size() > dim()) {
+        r.fail("g",
+               fmt::format("has {} components, but the scenario is {}D: gravity in a dimension "
+                           "the scenario lacks",
+                           array->size(), dim()),
+               fmt::format("give {} components, one per axis", dim()));
+      }
+      GravitySection gravity;
+      gravity.g = *r.vector("g", dim());
+      gravity.select = read_selection(r);
+      gravity.origin = r.origin();
+      scenario_.gravity.push_back(std::move(gravity));
+    }
+  }
+
+  void read_drag() {
+    for (const auto& r : root_.tables("drag")) {
+      r.allow_only(kDragKeys);
+      r.require("gamma", "for example gamma = 0.1 (m / tau)");
+      DragSection drag;
+      drag.gamma = non_negative(r, "gamma", 0.0);
+      drag.select = read_selection(r);
+      drag.origin = r.origin();
+      scenario_.drag.push_back(std::move(drag));
     }
   }
 

@@ -66,6 +66,24 @@ std::string import_text(const ImportSpec& spec) {
                      spec.velocities);
 }
 
+std::string bonds_text(const BondSpec& bonds) {
+  std::string out =
+      fmt::format("{{ factor = {}, stiffness = {}, damping = {}", toml_float(bonds.factor),
+                  toml_float(bonds.stiffness), toml_float(bonds.damping));
+  if (bonds.break_strain)
+    out += fmt::format(", break_strain = {}", toml_float(*bonds.break_strain));
+  return out + fmt::format(", exclude_lj = {} }}", bonds.exclude_lj);
+}
+
+// The selection keys of an external field; absent ones keep their meaning (every species,
+// every free body), which no explicit list could say.
+std::string selection_text(const SelectionSpec& select) {
+  std::string out;
+  if (!select.species.empty()) out += fmt::format("species = {}\n", toml_strings(select.species));
+  if (!select.bodies.empty()) out += fmt::format("bodies = {}\n", toml_strings(select.bodies));
+  return out;
+}
+
 void append_outputs(std::string& out, std::string_view table, std::string_view columns_key,
                     const std::vector<OutputSpec>& specs, bool single_column) {
   for (const auto& spec : specs) {
@@ -135,6 +153,16 @@ std::string to_resolved_toml(const Scenario& s) {
       if (b.stop) out += fmt::format("stop = {}\n", toml_float(*b.stop));
     }
     out += fmt::format("allow_overlap = {}\n", b.allow_overlap);
+    if (b.bonds) out += fmt::format("bonds = {}\n", bonds_text(*b.bonds));
+  }
+
+  for (const auto& g : s.gravity) {
+    out += fmt::format("\n[[gravity]]\ng = {}\n", toml_floats(g.g));
+    out += selection_text(g.select);
+  }
+  for (const auto& d : s.drag) {
+    out += fmt::format("\n[[drag]]\ngamma = {}\n", toml_float(d.gamma));
+    out += selection_text(d.select);
   }
 
   out += fmt::format("\n[output]\nthermo = {}\n", s.output.thermo);

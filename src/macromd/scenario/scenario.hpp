@@ -33,7 +33,7 @@ struct SimulationSection {
   std::uint64_t seed = 1;
   double timestep = 0.005;
   double skin = 0.3;
-  double cutoff = 2.5;  // default cutoff of every pair, in units of that pair's sigma
+  double cutoff = 2.5;              // default cutoff of every pair, in units of that pair's sigma
   double min_start_distance = 0.5;  // in sigma of the pair
   bool allow_close_start = false;
   Origin origin;
@@ -41,9 +41,9 @@ struct SimulationSection {
 
 struct StageSection {
   std::string name;
-  std::int64_t steps = 0;  // from `steps`, or from `time` / timestep rounded to nearest
+  std::int64_t steps = 0;      // from `steps`, or from `time` / timestep rounded to nearest
   std::optional<double> time;  // as written, when the stage was given as a time
-  bool tools_move = true;       // kinematic tools move (else they hold still) in this stage
+  bool tools_move = true;      // kinematic tools move (else they hold still) in this stage
   // Velocity-rescaling thermostat for preparation stages: every `thermostat_every` steps the
   // free particles are rescaled to `thermostat_temperature`. Disabled when every == 0.
   double thermostat_temperature = 0.0;
@@ -66,7 +66,7 @@ struct SpeciesSection {
 };
 
 struct PairSection {
-  std::string a, b;  // species names
+  std::string a, b;                              // species names
   std::optional<double> epsilon, sigma, cutoff;  // unset = mixed default
   Origin origin;
 };
@@ -74,35 +74,45 @@ struct PairSection {
 // A shape: a primitive, or a union/difference of shapes.
 struct ShapeSpec {
   std::string type;  // rectangle, box, disc, sphere, ring, polygon, half-space, union, difference
-  std::vector<double> lo, hi;      // rectangle (2D), box (3D)
-  std::vector<double> center;      // disc, sphere, ring
-  double radius = 0.0;             // disc, sphere; outer radius of a ring
-  double inner_radius = 0.0;       // ring
+  std::vector<double> lo, hi;                 // rectangle (2D), box (3D)
+  std::vector<double> center;                 // disc, sphere, ring
+  double radius = 0.0;                        // disc, sphere; outer radius of a ring
+  double inner_radius = 0.0;                  // ring
   std::vector<std::vector<double>> vertices;  // polygon (2D), in order
   std::vector<double> point, normal;          // half-space: {x : (x - point) . normal <= 0}
-  std::vector<ShapeSpec> parts;    // union: any; difference: first minus the rest
+  std::vector<ShapeSpec> parts;               // union: any; difference: first minus the rest
   Origin origin;
 };
 
 struct LatticeSpec {
-  std::string type = "hex";  // hex, square (2D); fcc, bcc, sc (3D); random
-  std::optional<double> spacing;  // nearest-neighbour distance
-  std::optional<double> density;  // number density
+  std::string type = "hex";           // hex, square (2D); fcc, bcc, sc (3D); random
+  std::optional<double> spacing;      // nearest-neighbour distance
+  std::optional<double> density;      // number density
   std::optional<std::int64_t> count;  // number of particles wanted in the shape
-  double min_distance = 0.8;  // random only: closest allowed pair
-  std::vector<double> origin_point;  // lattice origin; default: the shape's lower corner
+  double min_distance = 0.8;          // random only: closest allowed pair
+  std::vector<double> origin_point;   // lattice origin; default: the shape's lower corner
   Origin origin;
 };
 
 // An initial configuration read from a file instead of filling a shape.
 struct ImportSpec {
-  std::string format;  // lammps-data, extxyz
-  std::string file;    // as written (relative to the scenario file's folder)
+  std::string format;         // lammps-data, extxyz
+  std::string file;           // as written (relative to the scenario file's folder)
   std::string resolved_file;  // absolute path
   // File type (LAMMPS) or species label (extxyz) -> species name. Empty: same names, or
   // type N -> the N-th species.
   std::map<std::string, std::string> species_map;
   bool velocities = true;  // take velocities from the file when it has them
+  Origin origin;
+};
+
+// Springs between a body's nearest neighbours (scene/bonds.hpp, force/bond_force.hpp).
+struct BondSpec {
+  double factor = 1.2;                 // bond pairs closer than factor x the body's spacing
+  double stiffness = 0.0;              // k, epsilon / sigma^2 (required)
+  double damping = 0.0;                // c, m / tau, on the relative velocity along the bond
+  std::optional<double> break_strain;  // (r - r0) / r0 beyond which a bond breaks; unset: never
+  bool exclude_lj = true;              // bonded partners do not also interact by Lennard-Jones
   Origin origin;
 };
 
@@ -120,10 +130,30 @@ struct BodySection {
   // May overlap earlier bodies: its points inside them are dropped. Otherwise an overlap is an
   // error.
   bool allow_overlap = false;
+  std::optional<BondSpec> bonds;
   Origin origin;
 };
 
-struct OutputSpec {  // one trajectory / field / image output
+// The particles an external field acts on: of the listed species (empty: every species) in
+// the listed bodies (empty: every free body).
+struct SelectionSpec {
+  std::vector<std::string> species;
+  std::vector<std::string> bodies;
+};
+
+struct GravitySection {   // uniform gravity, F = m g
+  std::vector<double> g;  // sigma / tau^2, one component per axis
+  SelectionSpec select;
+  Origin origin;
+};
+
+struct DragSection {   // viscous drag, F = -gamma v
+  double gamma = 0.0;  // m / tau
+  SelectionSpec select;
+  Origin origin;
+};
+
+struct OutputSpec {    // one trajectory / field / image output
   std::string format;  // trajectory: extxyz, lammps-dump, vtu, h5md; image: png; field: vti, csv
   std::int64_t every = 0;
   std::vector<std::string> columns;  // trajectory columns, field names or colour-by quantity
@@ -147,6 +177,8 @@ struct Scenario {
   std::vector<SpeciesSection> species;  // at least one
   std::vector<PairSection> pairs;
   std::vector<BodySection> bodies;  // at least one
+  std::vector<GravitySection> gravity;
+  std::vector<DragSection> drag;
   OutputSection output;
 
   [[nodiscard]] std::int64_t total_steps() const {

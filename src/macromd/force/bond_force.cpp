@@ -1,0 +1,294 @@
+#include "macromd/force/bond_force.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "macromd/core/error.hpp"
+
+namespace macromd {
+namespace {
+
+// Owned index of each id: a dense table over the id range when ids are compact (as
+// build_model numbers them), a sorted one otherwise.
+class IdIndex {
+ public:
+  static constexpr std::uint32_t kAbsent = 0xffffffffu;
+
+  explicit IdIndex(std::span<const std::int64_t> ids) {
+    if (ids.empty()) return;
+    const auto [lo, hi] = std::minmax_element(ids.begin(), ids.end());
+    lo_ = *lo;
+    const auto range = static_cast<std::uint64_t>(*hi - *lo);
+    if (range < 4 * ids.size() + 1024) {
+      dense_.assign(range + 1, kAbsent);
+      for (std::size_t i = 0; i < ids.size(); ++i)
+        dense_[static_cast<std::size_t>(ids[i] - lo_)] = static_cast<std::uint32_t>(i);
+    } else {
+      sorted_.reserve(ids.size());
+      for (std::size_t i = 0; i < ids.size(); ++i)
+        sorted_.emplace_back(ids[i], static_cast<std::uint32_t>(i));
+      std::sort(sorted_.begin(), sorted_.end());
+    }
+  }
+
+  [[nodiscard]] std::uint32_t operator()(std::int64_t id) const {
+    if (!dense_.empty()) {
+      if (id < lo_ || static_cast<std::uint64_t>(id - lo_) >= dense_.size()) return kAbsent;
+      return dense_[static_cast<std::size_t>(id - lo_)];
+    }
+    const auto it = std::lower_bound(sorted_.begin(), sorted_.end(),
+                                     std::pair<std::int64_t, std::uint32_t>(id, 0));
+    return it != sorted_.end() && it->first == id ? it->second : kAbsent;
+  }
+
+ private:
+  std::int64_t lo_ = 0;
+  std::vector<std::uint32_t> dense_;
+  std::vector<std::pair<std::int64_t, std::uint32_t>> sorted_;
+};
+
+}  // namespace
+
+template <int D>
+BondForce<D>::BondForce(const PairTable& lj) : n_species_(lj.size()), cancel_lj_(true) {
+  lj_.clear();
+  lj_.reserve(static_cast<std::size_t>(n_species_) * n_species_);
+  for (int a = 0; a < n_species_; ++a)
+    for (int b = 0; b < n_species_; ++b) lj_.push_back(LennardJones::prepare(lj(a, b)));
+}
+
+template <int D>
+void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neighbors) const {
+  const auto& p = system.particles;
+  const std::size_t n = p.n_local();
+  const std::size_t n_bonds = system.bonds.size();
+  const IdIndex index_of(std::span<const std::int64_t>(p.id.data(), n));
+
+  // The ghosts of each owned particle (ghost g is particle n + g).
+  const Halo<D>& halo = neighbors.halo();
+  const std::size_t n_ghost = std::min(halo.size(), p.size() - n);
+  ghost_start_.assign(n + 1, 0);
+  ghosts_.resize(n_ghost);
+  for (std::size_t g = 0; g < n_ghost; ++g) ++ghost_start_[halo.source(g) + 1];
+  for (std::size_t i = 0; i < n; ++i) ghost_start_[i + 1] += ghost_start_[i];
+  fill_.assign(ghost_start_.begin(), ghost_start_.end() - 1);
+  for (std::size_t g = 0; g < n_ghost; ++g)
+    ghosts_[fill_[halo.source(g)]++] = static_cast<std::uint32_t>(n + g);
+
+  // Slots: the unbroken bonds with both partners present (not one that left through an open
+  // face), by owned index of a: a counting sort, stable in bond order.
+  index_a_.resize(n_bonds);
+  std::vector<std::uint32_t>& first = fill_;
+  first.assign(n + 1, 0);
+  for (std::size_t k = 0; k < n_bonds; ++k) {
+    const Bond& bond = system.bonds[k];
+    index_a_[k] = IdIndex::kAbsent;
+    if (bond.broken) continue;
+    const std::uint32_t ia = index_of(bond.a);
+    if (ia == IdIndex::kAbsent || index_of(bond.b) == IdIndex::kAbsent) continue;
+    index_a_[k] = ia;
+    ++first[ia + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  const std::size_t n_slots = first[n];
+  for (auto* c : {&bond_, &a_, &b_, &b_copy_, &pair_}) c->resize(n_slots);
+  for (auto* c : {&rest_length_, &stiffness_, &damping_, &max_stretch_}) c->resize(n_slots);
+  for (auto* c : {&cancel_, &broken_, &broke_}) c->assign(n_slots, 0);
+
+  const auto distance2 = [&](std::size_t i, std::size_t j) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += (p.x[d][i] - p.x[d][j]) * (p.x[d][i] - p.x[d][j]);
+    return r2;
+  };
+  for (std::size_t k = 0; k < n_bonds; ++k) {
+    const std::uint32_t ia = index_a_[k];
+    if (ia == IdIndex::kAbsent) continue;
+    const Bond& bond = system.bonds[k];
+    const std::uint32_t ib = index_of(bond.b);
+    std::uint32_t best = ib;
+    double best_r2 = distance2(ia, ib);
+    for (std::uint32_t m = ghost_start_[ib]; m < ghost_start_[ib + 1]; ++m) {
+      const double r2 = distance2(ia, ghosts_[m]);
+      if (r2 < best_r2) {
+        best = ghosts_[m];
+        best_r2 = r2;
+      }
+    }
+    // Any copy other than the nearest image is more than half a box length away along some
+    // periodic axis: then the nearest image is missing from the ghosts (or the bond is longer
+    // than half the box).
+    for (int d = 0; d < D; ++d) {
+      if (!system.box.periodic(d)) continue;
+      const double dx = p.x[d][ia] - p.x[d][best];
+      if (std::abs(dx) > 0.5 * system.box.length(d))
+        throw RunError(fmt::format(
+            "the run went unstable at step {}: the bond between particles {} and {} spans "
+            "{:.4g} along {} across a periodic face, more than the ghost layer ({:.4g}) or "
+            "half the box ({:.4g}) allows (stiffen the bonds, let them break, or enlarge the "
+            "box)",
+            system.step, bond.a, bond.b, system.box.length(d) - std::abs(dx), kAxisName[d],
+            neighbors.cutoff() + neighbors.skin(), 0.5 * system.box.length(d)));
+    }
+    const std::uint32_t s = first[ia]++;
+    index_a_[k] = s;  // from now on: the bond's slot
+    bond_[s] = static_cast<std::uint32_t>(k);
+    a_[s] = ia;
+    b_[s] = ib;
+    b_copy_[s] = best;
+    pair_[s] =
+        cancel_lj_ ? static_cast<std::uint32_t>(p.species[ia] * n_species_ + p.species[ib]) : 0u;
+    rest_length_[s] = bond.rest_length;
+    stiffness_[s] = bond.stiffness;
+    damping_[s] = bond.damping;
+    max_stretch_[s] = bond.break_strain * bond.rest_length;
+    cancel_[s] = cancel_lj_ && bond.exclude_lj;
+  }
+
+  // Each particle's slots, as a and as b, in bond order: the sums do not depend on the order
+  // of the particles.
+  row_start_.assign(n + 1, 0);
+  for (std::size_t s = 0; s < n_slots; ++s) {
+    ++row_start_[a_[s] + 1];
+    ++row_start_[b_[s] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
+  row_.resize(row_start_[n]);
+  fill_.assign(row_start_.begin(), row_start_.end() - 1);
+  for (std::size_t k = 0; k < n_bonds; ++k) {  // in bond order, whatever the indices
+    const std::uint32_t s = index_a_[k];
+    if (s == IdIndex::kAbsent) continue;
+    row_[fill_[a_[s]]++] = 2 * s;
+    row_[fill_[b_[s]]++] = 2 * s + 1;
+  }
+
+  key_list_ = &neighbors;
+  key_rebuilds_ = neighbors.rebuilds();
+  key_size_ = p.size();
+  key_bonds_ = n_bonds;
+  ++refreshes_;
+}
+
+template <int D>
+template <bool kTally>
+void BondForce<D>::evaluate(System<D>& system) const {
+  auto& p = system.particles;
+  const std::size_t n = p.n_local();
+  const std::size_t n_slots = a_.size();
+  for (auto& c : force_) c.resize(n_slots);
+  if constexpr (kTally) {
+    energy_.resize(n_slots);
+    for (auto& c : virial_) c.resize(n_slots);
+  }
+  std::array<const double*, D> x, v;
+  std::array<double*, D> f, fb;
+  for (int d = 0; d < D; ++d) {
+    x[d] = p.x[d].data();
+    v[d] = p.v[d].data();
+    f[d] = p.f[d].data();
+    fb[d] = force_[d].data();
+  }
+  std::array<double*, kSym> wb{}, vir{};
+  if constexpr (kTally)
+    for (int c = 0; c < kSym; ++c) {
+      wb[c] = virial_[c].data();
+      vir[c] = p.virial[c].data();
+    }
+  double* __restrict eb = energy_.data();
+  const std::uint32_t* __restrict a = a_.data();
+  const std::uint32_t* __restrict b = b_.data();
+  const std::uint32_t* __restrict b_copy = b_copy_.data();
+  const std::uint32_t* __restrict pair = pair_.data();
+  const double* __restrict r0 = rest_length_.data();
+  const double* __restrict k = stiffness_.data();
+  const double* __restrict c = damping_.data();
+  const double* __restrict max_stretch = max_stretch_.data();
+  const std::uint8_t* __restrict cancel = cancel_.data();
+  const std::uint8_t* __restrict broken = broken_.data();
+  std::uint8_t* __restrict broke = broke_.data();
+  const LennardJones::Pair* __restrict lj = lj_.data();
+
+  // Pass 1: each bond once, by one thread, which also decides whether it breaks. Branch-free,
+  // so that it vectorises: a broken bond, or one breaking now, is computed and then zeroed.
+  std::size_t n_broke = 0;
+#pragma omp parallel for simd schedule(static) reduction(+ : n_broke)
+  for (std::size_t s = 0; s < n_slots; ++s) {
+    double dx[D], r2 = 0.0, dv_dx = 0.0;
+    for (int d = 0; d < D; ++d) {
+      dx[d] = x[d][a[s]] - x[d][b_copy[s]];
+      r2 += dx[d] * dx[d];
+      dv_dx += (v[d][a[s]] - v[d][b[s]]) * dx[d];
+    }
+    const double r = std::sqrt(r2);
+    const double stretch = r - r0[s];
+    const bool breaks = !broken[s] && stretch > max_stretch[s];
+    const bool acts = !broken[s] && !breaks && r > 0.0;
+    broke[s] = breaks;
+    n_broke += breaks;
+    // F/r along r_a - r_b: spring -k (r - r0) / r, dashpot -c ((v_a - v_b) . u) / r; minus the
+    // pair loop's LJ for excluded pairs inside the cutoff.
+    const double inv_r = 1.0 / r;
+    double fr = -(k[s] * stretch + c[s] * dv_dx * inv_r) * inv_r;
+    double e = 0.5 * k[s] * stretch * stretch;
+    const LennardJones::Pair& pp = lj[pair[s]];
+    const bool inside = cancel[s] && r2 < pp.rc2;
+    const PairTerm t = LennardJones::evaluate(r2, pp);
+    fr -= inside ? t.force_over_r : 0.0;
+    e -= inside ? t.energy : 0.0;
+    fr = acts ? fr : 0.0;
+    for (int d = 0; d < D; ++d) fb[d][s] = fr * dx[d];
+    if constexpr (kTally) {
+      eb[s] = acts ? e : 0.0;
+      int m = 0;
+      for (int i = 0; i < D; ++i) wb[m++][s] = dx[i] * dx[i] * fr;
+      for (int i = 0; i < D; ++i)
+        for (int j = i + 1; j < D; ++j) wb[m++][s] = dx[i] * dx[j] * fr;
+    }
+  }
+  if (n_broke > 0) {  // for good: in this term and in the system
+    for (std::size_t s = 0; s < n_slots; ++s) {
+      if (!broke_[s]) continue;
+      broken_[s] = 1;
+      system.bonds[bond_[s]].broken = true;
+    }
+  }
+
+  // Pass 2: each particle sums its bonds in bond order, by one thread: deterministic.
+  const std::uint32_t* start = row_start_.data();
+  const std::uint32_t* row = row_.data();
+  double* pe = p.pe.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double fi[D] = {}, ei = 0.0, wi[kSym] = {};
+    for (std::uint32_t m = start[i]; m < start[i + 1]; ++m) {
+      const std::uint32_t s = row[m] >> 1;
+      const double sign = (row[m] & 1u) ? -1.0 : 1.0;
+      for (int d = 0; d < D; ++d) fi[d] += sign * fb[d][s];
+      if constexpr (kTally) {
+        ei += eb[s];
+        for (int q = 0; q < kSym; ++q) wi[q] += wb[q][s];
+      }
+    }
+    for (int d = 0; d < D; ++d) f[d][i] += fi[d];
+    if constexpr (kTally) {
+      pe[i] += 0.5 * ei;
+      for (int q = 0; q < kSym; ++q) vir[q][i] += 0.5 * wi[q];
+    }
+  }
+}
+
+template <int D>
+void BondForce<D>::compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const {
+  if (system.bonds.empty()) return;
+  if (key_list_ != &neighbors || key_rebuilds_ != neighbors.rebuilds() ||
+      key_size_ != system.particles.size() || key_bonds_ != system.bonds.size())
+    refresh(system, neighbors);
+  tally ? evaluate<true>(system) : evaluate<false>(system);
+}
+
+template class BondForce<2>;
+template class BondForce<3>;
+
+}  // namespace macromd

@@ -1,0 +1,96 @@
+#pragma once
+// Harmonic springs with dashpots between bonded particles (the sheet and parachute of paper
+// section 5; core/bond.hpp holds one bond). With r = r_a - r_b to the nearest copy of b,
+// r = |r|, u = r / r, k the stiffness and c the damping:
+//   F_a = -k (r - r0) u - c ((v_a - v_b) . u) u = -F_b,    E = 1/2 k (r - r0)^2,
+// F in epsilon / sigma, E in epsilon; energy and virial r (x) F_a split half to each partner,
+// as for a pair. The dashpot only dissipates (no energy). Velocities are leap-frog's half-step
+// v(n - 1/2), stored when F(n) is computed: the dashpot lags by half a step, first order in dt
+// (see force/drag.hpp).
+//
+// Breaking: a bond whose strain (r - r0) / r0 exceeds its break_strain when F(n) is computed is
+// marked broken and exerts nothing at step n or later. Each bond is decided from positions
+// alone by the one thread that evaluates it, so the same bonds break at the same step for any
+// number of threads.
+//
+// Lennard-Jones exclusion: the pair loop (force/pair_force.hpp) knows nothing of bonds and
+// sums LJ over every pair of the neighbour list, bonded or not. A bond with exclude_lj
+// subtracts exactly that pair's LJ force, energy and virial (same parameters, same cutoff
+// test, the same partner copy), so bonded partners feel only the spring, up to round-off: the
+// cancellation leaves |F_LJ| times a few 1e-16, negligible at bond lengths (|F_LJ| ~ 1e2 at
+// r = 0.9 sigma) but growing as r^-13 under strong compression. The pair loop, which is what
+// costs, is untouched: a scenario without bonds does not even create this term.
+//
+// Periodic boxes: the partner is the nearest of its copies (owned or ghost, neighbor/halo.hpp),
+// so a bond may cross a periodic face if it is shorter than the ghost layer (cutoff + skin) and
+// than half the box; a bond found longer at a rebuild stops the run (RunError).
+//
+// Indices change at every neighbour-list rebuild; at each rebuild (a change of
+// neighbors.rebuilds()) the term maps ids to indices, finds each bond's partner copies, and
+// lays the bonds out in the order of their first particle, with their parameters beside them,
+// so that a step walks memory in the particles' cell order (mutable caches: a term serves one
+// simulation, whose steps run one after the other). Parameters and broken flags of
+// System::bonds are read at that refresh: change them before a run, not in the middle of one.
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "macromd/core/species.hpp"
+#include "macromd/force/force_term.hpp"
+#include "macromd/force/lennard_jones.hpp"
+
+namespace macromd {
+
+template <int D>
+class BondForce final : public ForceTerm<D> {
+ public:
+  // Springs only: the model has no LJ pair term to cancel, and exclude_lj has no effect.
+  BondForce() = default;
+  // The model also has PairForce<D, LennardJones> built from `lj`: bonds with exclude_lj
+  // cancel it between their partners.
+  explicit BondForce(const PairTable& lj);
+
+  [[nodiscard]] std::string_view name() const override { return "bonds"; }
+  void compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const override;
+
+  // Times the index caches were refreshed (once per neighbour-list rebuild).
+  [[nodiscard]] std::int64_t refreshes() const { return refreshes_; }
+
+ private:
+  static constexpr int kSym = kSymComponents<D>;
+
+  void refresh(const System<D>& system, const NeighborList<D>& neighbors) const;
+  template <bool kTally>
+  void evaluate(System<D>& system) const;
+
+  int n_species_ = 1;
+  bool cancel_lj_ = false;
+  // n_species_^2 pairs; without LJ to cancel one pair with rc2 = 0, which nothing is inside.
+  std::vector<LennardJones::Pair> lj_{LennardJones::Pair{0.0, 0.0, 0.0, 0.0, 0.0}};
+
+  // Caches, valid for one neighbour-list build (key below).
+  mutable const void* key_list_ = nullptr;
+  mutable std::int64_t key_rebuilds_ = -1;
+  mutable std::size_t key_size_ = 0, key_bonds_ = 0;
+  mutable std::int64_t refreshes_ = 0;
+  // Per slot (the unbroken bonds whose partners are both present, ordered by the index of a),
+  // as columns for a vectorised pass: the bond in System::bonds, the owned indices of a and b,
+  // the copy of b nearest to a (b itself or one of its ghosts), the LJ pair to cancel, the
+  // bond's parameters and state.
+  mutable std::vector<std::uint32_t> bond_, a_, b_, b_copy_, pair_;
+  mutable std::vector<double> rest_length_, stiffness_, damping_;
+  mutable std::vector<double> max_stretch_;  // break_strain * rest_length (infinite: never)
+  mutable std::vector<std::uint8_t> cancel_, broken_, broke_;
+  // Per owned particle, its slots as 2 * slot + (1 if it is the bond's b), in bond order.
+  mutable std::vector<std::uint32_t> row_start_, row_;
+  // Scratch of a refresh, kept for its capacity; index_a_ holds per bond the index of a, then
+  // the bond's slot.
+  mutable std::vector<std::uint32_t> index_a_, ghost_start_, ghosts_, fill_;
+  // Per slot, the force on a, the energy and the virial of the last evaluation.
+  mutable std::array<std::vector<double>, D> force_;
+  mutable std::vector<double> energy_;
+  mutable std::array<std::vector<double>, kSym> virial_;
+};
+
+}  // namespace macromd
