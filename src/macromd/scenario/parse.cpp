@@ -67,6 +67,9 @@ const Names kTrajectoryColumns = {"id",       "species", "group",          "posi
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
 const Names kImageFormats = {"png"};
 const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
+// Image keys that the renderer checks itself (docs/rendering.md): passed on as TOML text.
+const Names kRendererKeys = {"view",  "view_direction",  "slice", "range", "scale_bar",
+                             "title", "highlight_tools", "movie", "fps",   "directory"};
 const Names kColorBy = {"species",          "group",       "speed", "kinetic_energy",
                         "potential_energy", "coordination"};
 const Names kColormaps = {"viridis", "magma", "diverging"};
@@ -693,7 +696,15 @@ class Validator {
       out.trajectories.push_back(std::move(spec));
     }
     for (const auto& t : r.tables("image")) {
-      OutputSpec spec = read_output_spec(t, kImageKeys, kImageFormats, "image");
+      Names keys = kImageKeys;
+      keys.insert(keys.end(), kRendererKeys.begin(), kRendererKeys.end());
+      OutputSpec spec = read_output_spec(t, keys, kImageFormats, "image");
+      for (const std::string& key : kRendererKeys)
+        if (const auto* node = t.find(key)) {
+          std::ostringstream text;
+          node->visit([&text](const auto& value) { text << value; });
+          spec.options[key] = text.str();
+        }
       spec.columns = {t.choice("color_by", kColorBy, "colour quantity").value_or("species")};
       spec.options["colormap"] =
           toml_string(t.choice("colormap", kColormaps, "colormap").value_or("viridis"));
