@@ -20,36 +20,17 @@
 #include <vector>
 
 #include "macromd/core/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace macromd {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the system temporary directory, removed with everything in it.
-class TempDir {
+// Each test's files live in their own temporary directory.
+class TempDir : public testing::TempDir {
  public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = fmt::format("macromd_lammps_{}_{}_{:x}", info->test_suite_name(),
-                                   info->name(), std::random_device{}());
-    for (char& c : name)
-      if (c == '/') c = '_';
-    path_ = fs::temp_directory_path() / name;
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+  TempDir() : testing::TempDir("macromd_lammps_data") {}
 };
 
 void write_text(const std::string& path, const std::string& text) {
