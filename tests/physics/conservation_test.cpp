@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/lennard_jones.hpp"
@@ -35,6 +37,8 @@ void expect_energy_conserved(const std::vector<Thermo<D>>& history, double toler
   const double e0 = history.front().total_energy;
   double worst = 0.0;
   for (const Thermo<D>& t : history) worst = std::max(worst, std::abs(t.total_energy - e0));
+  ::testing::Test::RecordProperty("relative_energy_drift", std::to_string(worst / std::abs(e0)));
+  std::printf("relative energy drift %.3g (E(0) = %.6g per particle)\n", worst / std::abs(e0), e0);
   EXPECT_LT(worst / std::abs(e0), tolerance)
       << "E(0) = " << e0 << ", worst |E(t) - E(0)| = " << worst;
   // The run must have been a liquid, not a frozen lattice: the temperature moved.
