@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
@@ -559,8 +560,9 @@ Scene reference_scene_3d() {
 void compare_with_golden(const FrameRenderer& renderer, const std::string& name) {
   const std::string golden = std::string(MACROMD_TEST_DATA) + "/golden/" + name;
   if (std::getenv("MACROMD_REGENERATE_GOLDEN") != nullptr) {
+    // Regenerating: write the new reference, then compare against it as usual below.
     renderer.write_png(golden);
-    GTEST_SKIP() << "regenerated " << golden;
+    std::printf("regenerated %s\n", golden.c_str());
   }
   const auto expected = read_png(golden);
   ASSERT_TRUE(expected.ok) << "cannot read " << golden;

@@ -195,7 +195,8 @@ TEST(SnapshotObserver, ThreeDimensionalViewAndSlice) {
 }
 
 TEST(SnapshotObserver, MovieIsMadeWhenFfmpegExists) {
-  if (!find_program("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
+  // scripts/setup installs ffmpeg: its absence is a broken set-up, not a reason to skip.
+  ASSERT_TRUE(find_program("ffmpeg")) << "ffmpeg is not installed: apt-get install ffmpeg";
   ScratchDir dir;
   System<2> system = small_system();
   // An odd size: the movie is padded to even dimensions for yuv420p.
