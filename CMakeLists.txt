@@ -11,6 +11,12 @@ option(MACROMD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(MACROMD_TESTS "Build the test suite" ON)
 option(MACROMD_BENCH "Build the benchmarks" ON)
 
+# ccache, when installed, makes rebuilds after small edits (and of several checkouts) cheap.
+find_program(MACROMD_CCACHE ccache)
+if(MACROMD_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MACROMD_CCACHE})
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
