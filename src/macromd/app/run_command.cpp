@@ -93,7 +93,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     sim.setup();
     for (const StageSection& stage : scenario.stages) {
       sim.set_tools_move(stage.tools_move);
-      sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every);
+      sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every,
+                         thermostat_groups(sim.system(), stage));
       sim.run(stage.steps);
     }
     sim.finish();

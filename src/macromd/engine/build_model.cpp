@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 
 #include "macromd/core/error.hpp"
@@ -185,10 +186,15 @@ std::vector<Seed<D>> fill_body(const Scenario& scenario, const BodySection& body
   return out;
 }
 
-// The bonds of particles [first, last) of `body` (scene/bonds.hpp), checked against the box.
+// Where each body's particles are: name -> [first, last).
+using BodyRanges = std::map<std::string, std::pair<std::size_t, std::size_t>>;
+
+// The bonds of particles [first, last) of `body` (scene/bonds.hpp), and to the bodies it joins
+// (all in `ranges`), checked against the box.
 template <int D>
 std::vector<Bond> make_bonds(const Scenario& scenario, const BodySection& body,
-                             const System<D>& system, std::size_t first, std::size_t last) {
+                             const System<D>& system, std::size_t first, std::size_t last,
+                             const BodyRanges& ranges) {
   const BondSpec& spec = *body.bonds;
   const SourcePosition where = spec.origin.of("factor");
   const double spacing = nearest_neighbour_spacing(system.particles, first, last, system.box);
@@ -213,6 +219,17 @@ std::vector<Bond> make_bonds(const Scenario& scenario, const BodySection& body,
   prototype.exclude_lj = spec.exclude_lj;
   std::vector<Bond> bonds =
       bond_neighbours(system.particles, first, last, system.box, reach, prototype);
+  for (const std::string& other : spec.join) {
+    const auto [other_first, other_last] = ranges.at(other);
+    std::vector<Bond> across = bond_across(system.particles, first, last, other_first,
+                                           other_last, system.box, reach, prototype);
+    if (across.empty())
+      throw InputError(fmt::format("body '{}' joins body '{}', but no particle of one is within "
+                                   "{:.4g} (factor {} x spacing {:.4g}) of the other",
+                                   body.name, other, reach, spec.factor, spacing),
+                       spec.origin.of("join"), "move the bodies together, or raise the factor");
+    bonds.insert(bonds.end(), across.begin(), across.end());
+  }
   // A bond across a periodic face reaches its partner through the ghost layer, cutoff + skin
   // wide (bond_force.hpp). The body's ids are consecutive from p.id[first].
   const double layer = system.pairs.max_cutoff() + scenario.simulation.skin;
@@ -282,6 +299,7 @@ Model<D> build_model(const Scenario& scenario) {
 
   std::vector<std::unique_ptr<Shape<D>>> shapes(scenario.bodies.size());
   std::int64_t next_id = 1;
+  BodyRanges ranges;
   for (std::size_t b = 0; b < scenario.bodies.size(); ++b) {
     const BodySection& body = scenario.bodies[b];
     system.groups.push_back(make_group<D>(body));
@@ -320,6 +338,7 @@ Model<D> build_model(const Scenario& scenario) {
     for (const Seed<D>& s : kept)
       system.particles.add(s.r, s.v, s.species, next_id++, static_cast<int>(b));
     const std::size_t last = system.particles.n_local();
+    ranges[body.name] = {first, last};
     const auto in_body = [first, last](std::size_t i) { return i >= first && i < last; };
 
     if (body.role == "free" && body.temperature > 0.0)
@@ -335,7 +354,7 @@ Model<D> build_model(const Scenario& scenario) {
     }
     std::size_t n_bonds = 0;
     if (body.bonds) {
-      std::vector<Bond> bonds = make_bonds(scenario, body, system, first, last);
+      std::vector<Bond> bonds = make_bonds(scenario, body, system, first, last, ranges);
       n_bonds = bonds.size();
       system.bonds.insert(system.bonds.end(), bonds.begin(), bonds.end());
     }
@@ -389,8 +408,20 @@ void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario) {
   }
 }
 
+template <int D>
+std::vector<char> thermostat_groups(const System<D>& system, const StageSection& stage) {
+  if (stage.thermostat_bodies.empty()) return {};
+  std::vector<char> groups(system.groups.size(), 0);
+  for (std::size_t g = 0; g < system.groups.size(); ++g)
+    groups[g] = std::find(stage.thermostat_bodies.begin(), stage.thermostat_bodies.end(),
+                          system.groups[g].name) != stage.thermostat_bodies.end();
+  return groups;
+}
+
 template void prepare_from_scenario<2>(Simulation<2>&, const Scenario&);
 template void prepare_from_scenario<3>(Simulation<3>&, const Scenario&);
+template std::vector<char> thermostat_groups<2>(const System<2>&, const StageSection&);
+template std::vector<char> thermostat_groups<3>(const System<3>&, const StageSection&);
 template Model<2> build_model<2>(const Scenario&);
 template Model<3> build_model<3>(const Scenario&);
 

@@ -40,4 +40,10 @@ template <int D>
 template <int D>
 void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario);
 
+// Per group of `system`, whether the stage's thermostat acts on it (Simulation::set_thermostat);
+// empty when it acts on every free group.
+template <int D>
+[[nodiscard]] std::vector<char> thermostat_groups(const System<D>& system,
+                                                  const StageSection& stage);
+
 }  // namespace macromd

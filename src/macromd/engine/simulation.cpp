@@ -152,7 +152,7 @@ void Simulation<D>::run(std::int64_t steps) {
     if (!tools_.empty()) tools_.before_step(system_);
     integrator_.advance(system_);  // kick with F(n), drift to n+1, reflect
     if (thermostat_every_ > 0 && system_.step % thermostat_every_ == 0)
-      rescale_velocities(system_, thermostat_temperature_);
+      rescale_velocities(system_, thermostat_temperature_, thermostat_groups_);
     neighbors_.update_if_needed(system_);  // Verlet list with skin; ghosts follow
     const Due due = due_at(system_.step);
     forces_.compute(system_, neighbors_, due.state);  // F(n+1); energies if observed
@@ -162,8 +162,10 @@ void Simulation<D>::run(std::int64_t steps) {
 }
 
 template <int D>
-void Simulation<D>::set_thermostat(double temperature, std::int64_t every) {
+void Simulation<D>::set_thermostat(double temperature, std::int64_t every,
+                                   std::vector<char> groups) {
   thermostat_temperature_ = temperature;
+  thermostat_groups_ = std::move(groups);
   thermostat_every_ = every;
 }
 

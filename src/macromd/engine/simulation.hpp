@@ -46,7 +46,8 @@ class Simulation {
 
   // Stage controls. A thermostat rescales the free particles to `temperature` every `every`
   // steps (every = 0 switches it off); tools_move holds kinematic groups still when false.
-  void set_thermostat(double temperature, std::int64_t every);
+  // `groups` (per group, nonzero = thermostatted) limits it to some free groups; empty: all.
+  void set_thermostat(double temperature, std::int64_t every, std::vector<char> groups = {});
   void set_tools_move(bool move);
 
   [[nodiscard]] const System<D>& system() const { return system_; }
@@ -77,6 +78,7 @@ class Simulation {
   bool ready_ = false;
   double thermostat_temperature_ = 0.0;
   std::int64_t thermostat_every_ = 0;
+  std::vector<char> thermostat_groups_;
 };
 
 // Two particles that start too close, by global id: an InputError that callers who know where

@@ -5,14 +5,19 @@
 namespace macromd {
 
 template <int D>
-void rescale_velocities(System<D>& system, double target_temperature) {
+void rescale_velocities(System<D>& system, double target_temperature,
+                        const std::vector<char>& groups) {
   auto& p = system.particles;
+  const auto selected = [&](std::size_t i) {
+    return system.groups[p.group[i]].motion == Motion::kFree &&
+           (groups.empty() || groups[p.group[i]]);
+  };
   const std::size_t n = p.n_local();
   Vec<D> momentum{};
   double mass = 0.0, kinetic = 0.0;
   std::int64_t n_free = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (system.groups[p.group[i]].motion != Motion::kFree) continue;
+    if (!selected(i)) continue;
     const double m = system.pairs.mass(p.species[i]);
     for (int d = 0; d < D; ++d) {
       momentum[d] += m * p.v[d][i];
@@ -28,12 +33,12 @@ void rescale_velocities(System<D>& system, double target_temperature) {
   const double scale = std::sqrt(target_temperature * dof / (2.0 * thermal));
   const Vec<D> v_com = momentum * (1.0 / mass);
   for (std::size_t i = 0; i < n; ++i) {
-    if (system.groups[p.group[i]].motion != Motion::kFree) continue;
+    if (!selected(i)) continue;
     for (int d = 0; d < D; ++d) p.v[d][i] = v_com[d] + scale * (p.v[d][i] - v_com[d]);
   }
 }
 
-template void rescale_velocities<2>(System<2>&, double);
-template void rescale_velocities<3>(System<3>&, double);
+template void rescale_velocities<2>(System<2>&, double, const std::vector<char>&);
+template void rescale_velocities<3>(System<3>&, double, const std::vector<char>&);
 
 }  // namespace macromd

@@ -39,14 +39,15 @@ const Names kSimulationKeys = {"name",
                                "min_start_distance",
                                "allow_close_start"};
 const Names kStageKeys = {"name", "steps", "time", "tools_move", "thermostat"};
-const Names kThermostatKeys = {"temperature", "every"};
+const Names kThermostatKeys = {"temperature", "every", "bodies"};
 const Names kBoxKeys = {"lo", "hi", "boundary"};
 const Names kBoundaries = {"periodic", "reflecting", "open"};
 const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
 const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
 const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",        "velocity",
                          "temperature", "role",    "start", "stop",    "allow_overlap", "bonds"};
-const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj"};
+const Names kBondKeys = {"factor",     "stiffness", "damping",
+                         "break_strain", "exclude_lj", "join"};
 const Names kGravityKeys = {"g", "species", "bodies"};
 const Names kDragKeys = {"gamma", "species", "bodies"};
 const Names kRoles = {"free", "fixed", "tool"};
@@ -170,6 +171,7 @@ class Validator {
     read_pairs();
     read_stages();
     read_bodies();
+    read_thermostat_bodies();
     read_gravity();
     read_drag();
     read_output();
@@ -615,6 +617,8 @@ class Validator {
       bonds.break_strain = strain;
     }
     bonds.exclude_lj = r.boolean("exclude_lj").value_or(bonds.exclude_lj);
+    // Bodies written above this one (body_names() holds only those so far).
+    bonds.join = name_list(r, "join", body_names(), "body", {});
     bonds.origin = r.origin();
     return bonds;
   }
@@ -623,6 +627,24 @@ class Validator {
     Names names;
     for (const auto& b : scenario_.bodies) names.push_back(b.name);
     return names;
+  }
+
+  // thermostat.bodies of each stage, once the bodies are known: free bodies only.
+  void read_thermostat_bodies() {
+    std::size_t index = 0;
+    for (const auto& r : root_.tables("stage")) {
+      StageSection& stage = scenario_.stages[index++];
+      if (!r.has("thermostat")) continue;
+      const TableReader t = r.sub("thermostat");
+      stage.thermostat_bodies = name_list(t, "bodies", body_names(), "body", {});
+      for (const std::string& name : stage.thermostat_bodies)
+        for (const auto& body : scenario_.bodies)
+          if (body.name == name)
+            t.check(body.role == "free", "bodies",
+                    fmt::format("body '{}' is {}: only free bodies have a temperature to hold",
+                                name, body.role),
+                    "list only free bodies");
+    }
   }
 
   // species = [...] and bodies = [...] of an external field: names defined above, each once.

@@ -72,6 +72,7 @@ std::string bonds_text(const BondSpec& bonds) {
                   toml_float(bonds.stiffness), toml_float(bonds.damping));
   if (bonds.break_strain)
     out += fmt::format(", break_strain = {}", toml_float(*bonds.break_strain));
+  if (!bonds.join.empty()) out += fmt::format(", join = {}", toml_strings(bonds.join));
   return out + fmt::format(", exclude_lj = {} }}", bonds.exclude_lj);
 }
 
@@ -132,8 +133,12 @@ std::string to_resolved_toml(const Scenario& s) {
                        st.steps, static_cast<double>(st.steps) * sim.timestep);
     out += fmt::format("tools_move = {}\n", st.tools_move);
     if (st.thermostat_every > 0) {
-      out += fmt::format("thermostat = {{ temperature = {}, every = {} }}\n",
-                         toml_float(st.thermostat_temperature), st.thermostat_every);
+      const std::string bodies =
+          st.thermostat_bodies.empty()
+              ? std::string()
+              : fmt::format(", bodies = {}", toml_strings(st.thermostat_bodies));
+      out += fmt::format("thermostat = {{ temperature = {}, every = {}{} }}\n",
+                         toml_float(st.thermostat_temperature), st.thermostat_every, bodies);
     }
   }
 

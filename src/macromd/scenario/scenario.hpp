@@ -48,6 +48,9 @@ struct StageSection {
   // free particles are rescaled to `thermostat_temperature`. Disabled when every == 0.
   double thermostat_temperature = 0.0;
   std::int64_t thermostat_every = 0;
+  // The free bodies it acts on (their own centre of mass removed as a whole); empty: every
+  // free body. A projectile waiting for its shot is left out this way.
+  std::vector<std::string> thermostat_bodies;
   Origin origin;
 };
 
@@ -113,6 +116,9 @@ struct BondSpec {
   double damping = 0.0;                // c, m / tau, on the relative velocity along the bond
   std::optional<double> break_strain;  // (r - r0) / r0 beyond which a bond breaks; unset: never
   bool exclude_lj = true;              // bonded partners do not also interact by Lennard-Jones
+  // Earlier bodies this one is also bonded to, particle to particle within the same reach (a
+  // parachute's lines to its canopy).
+  std::vector<std::string> join;
   Origin origin;
 };
 

@@ -173,6 +173,32 @@ std::vector<Bond> bond_neighbours(const Particles<D>& p, std::size_t first, std:
   return bonds;
 }
 
+template <int D>
+std::vector<Bond> bond_across(const Particles<D>& p, std::size_t first, std::size_t last,
+                              std::size_t other_first, std::size_t other_last, const Box<D>& box,
+                              double reach, const Bond& prototype) {
+  std::vector<Bond> bonds;
+  if (!(reach > 0.0) || other_last <= other_first) return bonds;
+  const CellHash<D> other(p, other_first, other_last, box, reach);
+  std::vector<std::size_t> partners;
+  for (std::size_t i = first; i < last; ++i) {
+    partners.clear();
+    other.around(i, [&](std::size_t j) {
+      if (norm(other.separation(i, j)) < reach) partners.push_back(j);
+    });
+    std::sort(partners.begin(), partners.end());
+    for (const std::size_t j : partners) {
+      Bond b = prototype;
+      b.a = p.id[i];
+      b.b = p.id[j];
+      b.rest_length = norm(other.separation(i, j));
+      b.broken = false;
+      bonds.push_back(b);
+    }
+  }
+  return bonds;
+}
+
 template double nearest_neighbour_spacing<2>(const Particles<2>&, std::size_t, std::size_t,
                                              const Box<2>&);
 template double nearest_neighbour_spacing<3>(const Particles<3>&, std::size_t, std::size_t,
@@ -181,5 +207,11 @@ template std::vector<Bond> bond_neighbours<2>(const Particles<2>&, std::size_t, 
                                               const Box<2>&, double, const Bond&);
 template std::vector<Bond> bond_neighbours<3>(const Particles<3>&, std::size_t, std::size_t,
                                               const Box<3>&, double, const Bond&);
+template std::vector<Bond> bond_across<2>(const Particles<2>&, std::size_t, std::size_t,
+                                          std::size_t, std::size_t, const Box<2>&, double,
+                                          const Bond&);
+template std::vector<Bond> bond_across<3>(const Particles<3>&, std::size_t, std::size_t,
+                                          std::size_t, std::size_t, const Box<3>&, double,
+                                          const Bond&);
 
 }  // namespace macromd

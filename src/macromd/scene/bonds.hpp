@@ -32,4 +32,13 @@ template <int D>
                                                 std::size_t last, const Box<D>& box, double reach,
                                                 const Bond& prototype);
 
+// One bond for every pair of a particle of [first, last) and one of [other_first, other_last)
+// closer than `reach` (joining two bodies: a parachute's lines to its canopy); pairs in order
+// of the first range's index, then the other's.
+template <int D>
+[[nodiscard]] std::vector<Bond> bond_across(const Particles<D>& particles, std::size_t first,
+                                            std::size_t last, std::size_t other_first,
+                                            std::size_t other_last, const Box<D>& box,
+                                            double reach, const Bond& prototype);
+
 }  // namespace macromd

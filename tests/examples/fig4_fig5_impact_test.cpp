@@ -1,0 +1,78 @@
+// The impact examples at their own sizes: penetration against the slab's temperature (Fig. 4)
+// and the squeeze at tool velocities v, 2v, 4v (Fig. 5, which is Fig. 2's set-up).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "examples/example_run.hpp"
+#include "support/temp_dir.hpp"
+
+namespace macromd::testing {
+namespace {
+
+ExampleRun run_at_temperature(const TempDir& tmp, double t) {
+  return run_example("fig4-penetration-temperature",
+                     fmt::format("--set body.slab.temperature={0} "
+                                 "--set stage.settle.thermostat.temperature={0}",
+                                 t),
+                     tmp.path() / fmt::format("T{}", t));
+}
+
+// The slab's top face is at y = 40. Cold, it throws the projectile back; near melting it
+// lets it in.
+TEST(Fig4PenetrationTemperature, HotterSlabLetsTheProjectileInDeeper) {
+  TempDir tmp;
+  const ExampleRun cold = run_at_temperature(tmp, 0.001);
+  const ExampleRun hot = run_at_temperature(tmp, 0.42);
+  ASSERT_EQ(cold.frames.size(), 2u);
+  ASSERT_EQ(hot.frames.size(), 2u);
+  const double cold_y = group_mean(cold.frames.back(), "projectile", "pos", 1);
+  const double hot_y = group_mean(hot.frames.back(), "projectile", "pos", 1);
+  std::printf("projectile centre at the end: T = 0.001: y = %.2f; T = 0.42: y = %.2f\n", cold_y,
+              hot_y);
+  EXPECT_GT(cold_y, 40.0 + 2.0);  // stopped at the surface (its radius is 5)
+  EXPECT_LT(hot_y, 40.0 - 3.0);   // its centre is inside the slab
+  EXPECT_LT(hot_y, cold_y - 8.0);
+  // The settling stage brought the slab to its temperature (the projectile is still away).
+  const auto& step = hot.column("step");
+  const auto& temperature = hot.column("temperature");
+  const auto settled = std::find(step.begin(), step.end(), 2000.0) - step.begin();
+  EXPECT_NEAR(temperature[settled], 0.42, 0.42 * 0.1);
+}
+
+// All three runs take the tool 20 sigma deep; the faster it goes, the more work it takes.
+TEST(Fig5ToolVelocity, SameDepthCostsMoreWorkAtHigherToolSpeed) {
+  TempDir tmp;
+  std::vector<double> work;
+  for (const int k : {1, 2, 4}) {
+    const ExampleRun run = run_example(
+        "fig5-tool-velocity",
+        fmt::format("--set body.tool.velocity=[0,-{}] --set stage.squeeze.steps={}", k, 4000 / k),
+        tmp.path() / fmt::format("v{}", k));
+    EXPECT_NEAR(run.last("tool.tool.travel"), 20.0, 1e-9);
+    work.push_back(run.last("tool.tool.work"));
+    if (k != 1) continue;
+    // The squeeze lowers the slab under the tool by the tool's travel: every slab particle
+    // below the tool's footprint (x 62.2-72.2) is beneath the tool's bottom, 50 - 20 = 30.
+    ASSERT_EQ(run.frames.size(), 2u);
+    const XyzFrame& last = run.frames.back();
+    const XyzColumn* group = last.find("group");
+    const XyzColumn* pos = last.find("pos");
+    double highest = -1e300;
+    for (std::size_t i = 0; i < last.n; ++i) {
+      const double x = pos->real[3 * i];
+      if (group->text[i] == "slab" && x > 63.0 && x < 71.4)
+        highest = std::max(highest, pos->real[3 * i + 1]);
+    }
+    std::printf("highest slab particle under the tool: y = %.2f (was 48)\n", highest);
+    EXPECT_LT(highest, 30.0);
+    EXPECT_GT(highest, 25.0);
+  }
+  std::printf("tool work to 20 sigma: v %.0f, 2v %.0f, 4v %.0f\n", work[0], work[1], work[2]);
+  EXPECT_GT(work[1], 1.2 * work[0]);
+  EXPECT_GT(work[2], 1.2 * work[1]);
+}
+
+}  // namespace
+}  // namespace macromd::testing
