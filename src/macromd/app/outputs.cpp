@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "macromd/app/field_outputs.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/trajectory_columns.hpp"
 #include "macromd/io/trajectory_factory.hpp"
@@ -20,11 +21,7 @@ void validate_outputs(const Scenario& scenario) {
       throw InputError(fmt::format("two trajectory outputs write {}", file), spec.origin.table,
                        "give one of them another format or file");
   }
-  // Defined in the language already, written by the fields issue's averager: refused rather
-  // than silently ignored.
-  for (const OutputSpec& spec : scenario.output.fields)
-    throw InputError("field outputs ([[output.field]]) are not available yet", spec.origin.table,
-                     "remove the section; cell-averaged fields arrive with the fields work");
+  validate_field_outputs(scenario);  // [[output.field]], [[output.profile]], [[output.probe]]
   std::set<std::string> image_dirs;
   for (const OutputSpec& spec : scenario.output.images) {
     const ImageSettings settings = read_image_settings(spec, scenario.simulation.dimension);

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/field_outputs.hpp"
 #include "macromd/app/manifest.hpp"
 #include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
@@ -77,6 +78,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     writer->set_final_step(last_step);
     sim.add_observer(std::move(writer));
   }
+  // Field, profile and probe outputs sample on their own grid of steps: no final-step extra.
+  for (auto& observer : make_field_outputs<D>(scenario, dir)) sim.add_observer(std::move(observer));
   if (terminal && isatty(fileno(stdout))) thermo->set_table_line_prefix("\r\033[K");
   sim.add_observer(std::move(thermo));
 

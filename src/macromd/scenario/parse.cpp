@@ -58,7 +58,7 @@ const Names kLatticeTypes = {"hex", "square", "fcc", "bcc", "sc", "random"};
 const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance", "origin"};
 const Names kImportFormats = {"lammps-data", "extxyz"};
 const Names kImportKeys = {"format", "file", "species_map", "velocities"};
-const Names kOutputKeys = {"thermo", "trajectory", "image", "field"};
+const Names kOutputKeys = {"thermo", "trajectory", "image", "field", "profile", "probe"};
 const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md"};
 const Names kTrajectoryKeys = {"format", "every", "columns"};
 const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
@@ -73,9 +73,13 @@ const Names kRendererKeys = {"view",  "view_direction",  "slice", "range", "scal
 const Names kColorBy = {"species",          "group",       "speed", "kinetic_energy",
                         "potential_energy", "coordination"};
 const Names kColormaps = {"viridis", "magma", "diverging"};
-const Names kFieldFormats = {"vti", "csv"};
-const Names kFieldKeys = {"format", "every", "cell_size", "samples", "fields"};
-const Names kFieldNames = {"density", "velocity", "temperature", "pressure"};
+// Cell-averaged outputs (docs/fields.md): the parser checks the keys and `every`; the values
+// are passed on as TOML text and checked by app/field_settings.cpp, which knows the box.
+const Names kFieldKeys = {"every",  "samples", "cell_size", "min_samples", "fields",         "name",
+                          "images", "arrows",  "colormap",  "size",        "slice_axis", "slice_position"};
+const Names kProfileKeys = {"every", "samples", "min_samples", "fields", "name",
+                            "start", "end",     "bins",        "width"};
+const Names kProbeKeys = {"every", "samples", "min_samples", "fields", "name", "points", "radius"};
 
 // Keys each shape takes besides `type`.
 const std::map<std::string, Names>& shape_keys() {
@@ -677,6 +681,31 @@ class Validator {
     return spec;
   }
 
+  // An output whose values its writer checks (fields, profiles, probes; docs/fields.md): keys
+  // and `every` are checked here, every other key is passed on as TOML text, and the window
+  // keys every one of them has get their defaults written in, so that the resolved scenario
+  // shows them.
+  OutputSpec read_checked_later(const TableReader& t, const Names& keys, std::string format,
+                                std::string_view default_name) const {
+    t.allow_only(keys);
+    t.require("every", "every = 10 (steps between samples)");
+    OutputSpec spec;
+    spec.format = std::move(format);
+    spec.every = positive_integer(t, "every", 0);
+    for (const std::string& key : t.keys()) {
+      if (key == "every") continue;
+      std::ostringstream text;
+      t.find(key)->visit([&text](const auto& value) { text << value; });
+      spec.options[key] = text.str();
+    }
+    spec.options.try_emplace("name", toml_string(default_name));
+    spec.options.try_emplace("samples", "1");
+    spec.options.try_emplace("min_samples", "1");
+    spec.options.try_emplace("fields", "[\"all\"]");
+    spec.origin = t.origin();
+    return spec;
+  }
+
   void read_output() {
     OutputSection& out = scenario_.output;
     if (!root_.has("output")) {
@@ -727,13 +756,13 @@ class Validator {
       out.images.push_back(std::move(spec));
     }
     for (const auto& t : r.tables("field")) {
-      OutputSpec spec = read_output_spec(t, kFieldKeys, kFieldFormats, "field");
-      spec.options["cell_size"] = toml_float(positive(t, "cell_size", 2.0));
-      spec.options["samples"] = fmt::format("{}", positive_integer(t, "samples", 1));
-      spec.columns = name_list(t, "fields", kFieldNames, "field", kFieldNames);
-      spec.origin = t.origin();
-      out.fields.push_back(std::move(spec));
+      out.fields.push_back(read_checked_later(t, kFieldKeys, "csv+vti", "fields"));
+      out.fields.back().options.try_emplace("cell_size", "2.0");
     }
+    for (const auto& t : r.tables("profile"))
+      out.profiles.push_back(read_checked_later(t, kProfileKeys, "csv", "profile"));
+    for (const auto& t : r.tables("probe"))
+      out.probes.push_back(read_checked_later(t, kProbeKeys, "csv", "probe"));
     out.origin = r.origin();
   }
 

@@ -96,6 +96,16 @@ void append_outputs(std::string& out, std::string_view table, std::string_view c
   }
 }
 
+// Outputs whose options their writer checks (fields, profiles, probes): `every`, then each
+// option as written (TOML text).
+void append_checked_later(std::string& out, std::string_view table,
+                          const std::vector<OutputSpec>& specs) {
+  for (const auto& spec : specs) {
+    out += fmt::format("\n[[output.{}]]\nevery = {}\n", table, spec.every);
+    for (const auto& [key, text] : spec.options) out += fmt::format("{} = {}\n", key, text);
+  }
+}
+
 }  // namespace
 
 std::string to_resolved_toml(const Scenario& s) {
@@ -168,7 +178,9 @@ std::string to_resolved_toml(const Scenario& s) {
   out += fmt::format("\n[output]\nthermo = {}\n", s.output.thermo);
   append_outputs(out, "trajectory", "columns", s.output.trajectories, false);
   append_outputs(out, "image", "color_by", s.output.images, true);
-  append_outputs(out, "field", "fields", s.output.fields, false);
+  append_checked_later(out, "field", s.output.fields);
+  append_checked_later(out, "profile", s.output.profiles);
+  append_checked_later(out, "probe", s.output.probes);
   return out;
 }
 

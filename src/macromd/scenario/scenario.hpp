@@ -154,7 +154,7 @@ struct DragSection {   // viscous drag, F = -gamma v
 };
 
 struct OutputSpec {    // one trajectory / field / image output
-  std::string format;  // trajectory: extxyz, lammps-dump, vtu, h5md; image: png; field: vti, csv
+  std::string format;  // trajectory: extxyz, lammps-dump, vtu, h5md; image: png; field: csv+vti
   std::int64_t every = 0;
   std::vector<std::string> columns;  // trajectory columns, field names or colour-by quantity
   std::map<std::string, std::string> options;  // format-specific, validated by the writer
@@ -166,6 +166,8 @@ struct OutputSection {
   std::vector<OutputSpec> trajectories;
   std::vector<OutputSpec> fields;
   std::vector<OutputSpec> images;
+  std::vector<OutputSpec> profiles;  // a field along a line (docs/fields.md)
+  std::vector<OutputSpec> probes;    // fields at points over time (docs/fields.md)
   Origin origin;
 };
 
