@@ -130,6 +130,8 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   expect_same_outputs(a.output.trajectories, b.output.trajectories);
   expect_same_outputs(a.output.images, b.output.images);
   expect_same_outputs(a.output.fields, b.output.fields);
+  expect_same_outputs(a.output.profiles, b.output.profiles);
+  expect_same_outputs(a.output.probes, b.output.probes);
 }
 
 }  // namespace macromd

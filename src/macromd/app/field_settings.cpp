@@ -80,7 +80,7 @@ Common read_common(OutputOptions& o, const OutputSpec& spec, const Scenario& sce
       o.fail("fields", fmt::format("unknown field '{}'", g),
              suggestion_hint(g, kFieldGroups, "known fields") +
                  (closest_match(g, kFieldGroups)
-                      ? fmt::format("; known fields: {}", join(kFieldGroups))
+                      ? fmt::format(" known fields: {}", join(kFieldGroups))
                       : ""));
     if (std::find(groups.begin(), groups.begin() + static_cast<std::ptrdiff_t>(i), g) !=
         groups.begin() + static_cast<std::ptrdiff_t>(i))
@@ -114,16 +114,22 @@ void check_inside(const OutputOptions& o, const std::string& key, const std::vec
                               s.box.hi[a]));
 }
 
+// "output.field 'maps'": the kind and the name as written (its TOML text unquoted).
+std::string label_of(const OutputSpec& spec, std::string_view kind, std::string_view fallback) {
+  const auto it = spec.options.find("name");
+  std::string name = it != spec.options.end() ? it->second : std::string(fallback);
+  if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
+    name = name.substr(1, name.size() - 2);
+  return fmt::format("output.{} '{}'", kind, name);
+}
+
 }  // namespace
 
 const std::vector<std::string>& known_field_groups() { return kFieldGroups; }
 
 FieldOutputSettings read_field_settings(const OutputSpec& spec, const Scenario& scenario) {
   const int dim = scenario.simulation.dimension;
-  const auto name_it = spec.options.find("name");
-  OutputOptions o(spec,
-                  fmt::format("output.field {}",
-                              name_it != spec.options.end() ? name_it->second : "\"fields\""));
+  OutputOptions o(spec, label_of(spec, "field", "fields"));
   allow_only(o, spec,
              {"name", "samples", "min_samples", "fields", "cell_size", "images", "arrows",
               "colormap", "size", "slice_axis", "slice_position"});
@@ -209,10 +215,7 @@ FieldOutputSettings read_field_settings(const OutputSpec& spec, const Scenario& 
 
 ProfileSettings read_profile_settings(const OutputSpec& spec, const Scenario& scenario) {
   const auto dim = static_cast<std::size_t>(scenario.simulation.dimension);
-  const auto name_it = spec.options.find("name");
-  OutputOptions o(spec,
-                  fmt::format("output.profile {}",
-                              name_it != spec.options.end() ? name_it->second : "\"profile\""));
+  OutputOptions o(spec, label_of(spec, "profile", "profile"));
   allow_only(o, spec,
              {"name", "samples", "min_samples", "fields", "start", "end", "bins", "width"});
   ProfileSettings out;
@@ -240,9 +243,7 @@ ProfileSettings read_profile_settings(const OutputSpec& spec, const Scenario& sc
 
 ProbeSettings read_probe_settings(const OutputSpec& spec, const Scenario& scenario) {
   const auto dim = static_cast<std::size_t>(scenario.simulation.dimension);
-  const auto name_it = spec.options.find("name");
-  OutputOptions o(spec, fmt::format("output.probe {}",
-                                    name_it != spec.options.end() ? name_it->second : "\"probe\""));
+  OutputOptions o(spec, label_of(spec, "probe", "probe"));
   allow_only(o, spec, {"name", "samples", "min_samples", "fields", "points", "radius"});
   ProbeSettings out;
   const Common c = read_common(o, spec, scenario, "probe");

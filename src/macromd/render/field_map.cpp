@@ -26,11 +26,13 @@ const std::vector<double>* column(const FieldWindow& w, const std::string& name)
 
 void set(cairo_t* cr, const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
 
+// Text with its left end at x - align * width, moved left if it would leave the picture.
 void text_at(cairo_t* cr, const std::string& s, double x, double y, double size, double align) {
   cairo_set_font_size(cr, size);
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - align * e.x_advance, y);
+  const double right = cairo_image_surface_get_width(cairo_get_target(cr)) - 2.0;
+  cairo_move_to(cr, std::max(2.0, std::min(x - align * e.x_advance, right - e.x_advance)), y);
   cairo_show_text(cr, s.c_str());
 }
 

@@ -75,8 +75,9 @@ const Names kColorBy = {"species",          "group",       "speed", "kinetic_ene
 const Names kColormaps = {"viridis", "magma", "diverging"};
 // Cell-averaged outputs (docs/fields.md): the parser checks the keys and `every`; the values
 // are passed on as TOML text and checked by app/field_settings.cpp, which knows the box.
-const Names kFieldKeys = {"every",  "samples", "cell_size", "min_samples", "fields",         "name",
-                          "images", "arrows",  "colormap",  "size",        "slice_axis", "slice_position"};
+const Names kFieldKeys = {"every",    "samples", "cell_size",  "min_samples",
+                          "fields",   "name",    "images",     "arrows",
+                          "colormap", "size",    "slice_axis", "slice_position"};
 const Names kProfileKeys = {"every", "samples", "min_samples", "fields", "name",
                             "start", "end",     "bins",        "width"};
 const Names kProbeKeys = {"every", "samples", "min_samples", "fields", "name", "points", "radius"};
