@@ -190,23 +190,23 @@ TEST(ParseScenario, CompleteScenarioHasEveryValueAsWritten) {
   ASSERT_EQ(s.output.fields.size(), 2u);
   EXPECT_EQ(s.output.fields[0].every, 100);
   EXPECT_EQ(s.output.fields[0].options,
-            (std::map<std::string, std::string>{{"name", "\"maps\""},
+            (std::map<std::string, std::string>{{"name", "'maps'"},
                                                 {"cell_size", "2.5"},
                                                 {"samples", "10"},
                                                 {"min_samples", "20"},
-                                                {"fields", "[ \"number_density\", \"temperature\" ]"},
-                                                {"images", "[ \"temperature\" ]"}}));
+                                                {"fields", "[ 'number_density', 'temperature' ]"},
+                                                {"images", "[ 'temperature' ]"}}));
   EXPECT_EQ(s.output.fields[1].every, 200);
   EXPECT_EQ(s.output.fields[1].options,
-            (std::map<std::string, std::string>{{"name", "\"fields\""},
+            (std::map<std::string, std::string>{{"name", "'fields'"},
                                                 {"cell_size", "2.0"},
                                                 {"samples", "1"},
                                                 {"min_samples", "1"},
-                                                {"fields", "[ \"all\" ]"}}));
+                                                {"fields", "[ 'all' ]"}}));
   ASSERT_EQ(s.output.profiles.size(), 1u);
   EXPECT_EQ(s.output.profiles[0].options.at("bins"), "25");
   ASSERT_EQ(s.output.probes.size(), 1u);
-  EXPECT_EQ(s.output.probes[0].options.at("name"), "\"probe\"");
+  EXPECT_EQ(s.output.probes[0].options.at("name"), "'probe'");
 }
 
 TEST(ParseScenario, OmittedKeysTakeTheirDefaults) {

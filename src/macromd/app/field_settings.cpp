@@ -77,11 +77,11 @@ Common read_common(OutputOptions& o, const OutputSpec& spec, const Scenario& sce
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const std::string& g = groups[i];
     if (!contains(kFieldGroups, g))
-      o.fail("fields", fmt::format("unknown field '{}'", g),
-             suggestion_hint(g, kFieldGroups, "known fields") +
-                 (closest_match(g, kFieldGroups)
-                      ? fmt::format(" known fields: {}", join(kFieldGroups))
-                      : ""));
+      o.fail(
+          "fields", fmt::format("unknown field '{}'", g),
+          suggestion_hint(g, kFieldGroups, "known fields") +
+              (closest_match(g, kFieldGroups) ? fmt::format(" known fields: {}", join(kFieldGroups))
+                                              : ""));
     if (std::find(groups.begin(), groups.begin() + static_cast<std::ptrdiff_t>(i), g) !=
         groups.begin() + static_cast<std::ptrdiff_t>(i))
       o.fail("fields", fmt::format("'{}' is listed twice", g));
@@ -118,7 +118,8 @@ void check_inside(const OutputOptions& o, const std::string& key, const std::vec
 std::string label_of(const OutputSpec& spec, std::string_view kind, std::string_view fallback) {
   const auto it = spec.options.find("name");
   std::string name = it != spec.options.end() ? it->second : std::string(fallback);
-  if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
+  if (name.size() >= 2 && (name.front() == '"' || name.front() == '\'') &&
+      name.back() == name.front())
     name = name.substr(1, name.size() - 2);
   return fmt::format("output.{} '{}'", kind, name);
 }

@@ -693,16 +693,18 @@ class Validator {
     OutputSpec spec;
     spec.format = std::move(format);
     spec.every = positive_integer(t, "every", 0);
-    for (const std::string& key : t.keys()) {
-      if (key == "every") continue;
+    // As toml++ prints them, so that defaults and written values read back alike.
+    const auto text_of = [](const toml::node& node) {
       std::ostringstream text;
-      t.find(key)->visit([&text](const auto& value) { text << value; });
-      spec.options[key] = text.str();
-    }
-    spec.options.try_emplace("name", toml_string(default_name));
+      node.visit([&text](const auto& value) { text << value; });
+      return text.str();
+    };
+    for (const std::string& key : t.keys())
+      if (key != "every") spec.options[key] = text_of(*t.find(key));
+    spec.options.try_emplace("name", text_of(toml::value<std::string>(std::string(default_name))));
     spec.options.try_emplace("samples", "1");
     spec.options.try_emplace("min_samples", "1");
-    spec.options.try_emplace("fields", "[\"all\"]");
+    spec.options.try_emplace("fields", text_of(toml::array{"all"}));
     spec.origin = t.origin();
     return spec;
   }
@@ -758,7 +760,7 @@ class Validator {
     }
     for (const auto& t : r.tables("field")) {
       out.fields.push_back(read_checked_later(t, kFieldKeys, "csv+vti", "fields"));
-      out.fields.back().options.try_emplace("cell_size", "2.0");
+      out.fields.back().options.try_emplace("cell_size", "2.0");  // toml++ prints 2.0 so too
     }
     for (const auto& t : r.tables("profile"))
       out.profiles.push_back(read_checked_later(t, kProfileKeys, "csv", "profile"));
