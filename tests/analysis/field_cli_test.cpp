@@ -132,8 +132,8 @@ TEST(FieldCli, RunWritesFieldsMapsProfilesAndProbes) {
     }
   }
 
-  const auto profile = testing::read_csv(
-      (fs::path(out) / "profiles" / "across" / "window_000000020.csv").string());
+  const auto profile =
+      testing::read_csv((fs::path(out) / "profiles" / "across" / "window_000000020.csv").string());
   EXPECT_EQ(profile.rows.size(), 8u);
   EXPECT_EQ(profile.header[0], "distance");
   EXPECT_EQ(profile.meta.at("bins"), "8");
@@ -147,9 +147,8 @@ TEST(FieldCli, RunWritesFieldsMapsProfilesAndProbes) {
 
   // The resolved scenario runs again and gives the same field files.
   const std::string again = dir.file("again");
-  const Result r2 =
-      macromd("run " + (fs::path(out) / "scenario.resolved.toml").string() + " --quiet --out " +
-              again);
+  const Result r2 = macromd("run " + (fs::path(out) / "scenario.resolved.toml").string() +
+                            " --quiet --out " + again);
   ASSERT_EQ(r2.status, 0) << r2.output;
   std::ifstream a(fields / "maps" / "window_000000040.csv"),
       b(fs::path(again) / "fields" / "maps" / "window_000000040.csv");
@@ -157,6 +156,56 @@ TEST(FieldCli, RunWritesFieldsMapsProfilesAndProbes) {
   sa << a.rdbuf();
   sb << b.rdbuf();
   EXPECT_EQ(sa.str(), sb.str());
+}
+
+TEST(FieldCli, ThreeDimensionalRunWritesSlicedMapsAndChecksCleanly) {
+  testing::TempDir dir;
+  const std::string scenario = dir.file("cube.toml");
+  std::ofstream(scenario) << R"(
+[simulation]
+name = "cube"
+dimension = 3
+
+[[stage]]
+steps = 10
+
+[box]
+hi = [8, 8, 8]
+
+[[species]]
+name = "a"
+
+[[body]]
+species = "a"
+shape = { type = "box", lo = [0, 0, 0], hi = [8, 8, 8] }
+lattice = { type = "sc", spacing = 1.0 }
+temperature = 0.2
+
+[[output.field]]
+every = 5
+samples = 2
+cell_size = 2
+images = ["number_density", "speed"]
+arrows = true
+slice_axis = "y"
+slice_position = 3.0
+size = [256, 256]
+)";
+  const Result check = macromd("check " + scenario);
+  EXPECT_EQ(check.status, 0) << check.output;
+  const std::string out = dir.file("run");
+  const Result r = macromd("run " + scenario + " --quiet --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path maps = fs::path(out) / "fields" / "fields";
+  EXPECT_TRUE(fs::exists(maps / "number_density_000000010.png"));
+  EXPECT_TRUE(fs::exists(maps / "speed_000000010.png"));
+  const auto csv = testing::read_csv((maps / "window_000000010.csv").string());
+  EXPECT_EQ(csv.rows.size(), 64u);
+  EXPECT_EQ(csv.header[2], "z");
+  // 512 lattice points, 8 per cell of 2 x 2 x 2 at the start; the average stays near 1.
+  double mean = 0.0;
+  for (const double n : csv.column("number_density")) mean += n / 64.0;
+  EXPECT_NEAR(mean, 1.0, 1e-12);  // every particle is in exactly one cell
 }
 
 TEST(FieldCli, EveryBadFieldOptionExitsTwoAtItsPosition) {

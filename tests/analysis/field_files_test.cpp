@@ -1,6 +1,8 @@
 // The files of a field output read back: the CSV by the contract's rules (metadata, header,
 // rows; exact round trip of every number) and the VTI by VTK itself (/usr/bin/python3 with the
 // Debian vtk module), which must see the same arrays.
+#include "macromd/io/field_files.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <sstream>
 
 #include "analysis/field_test_systems.hpp"
-#include "macromd/io/field_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {
