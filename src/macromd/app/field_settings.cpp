@@ -19,6 +19,7 @@ const Names kFieldGroups = {"all",      "number_density", "mass_density", "fract
                             "velocity", "temperature",    "pressure",     "pe_density"};
 const Names kAxes = {"x", "y", "z"};
 constexpr double kMinCellInSigma = 0.1;
+constexpr double kMaxCells = 2e7;
 
 bool contains(const Names& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
@@ -162,6 +163,14 @@ FieldOutputSettings read_field_settings(const OutputSpec& spec, const Scenario& 
             fmt::format("{} along {} is larger than the box ({})", h, kAxes[d], length),
             fmt::format("at most {} along {}", length, kAxes[d]));
   }
+
+  // Each cell costs about 100 bytes of sums per output (and a row in every file).
+  double cells = 1.0;
+  for (int d = 0; d < dim; ++d)
+    cells *= std::max(1.0, std::round((scenario.box.hi[d] - scenario.box.lo[d]) / a.cell_size[d]));
+  o.check(cells <= kMaxCells, "cell_size",
+          fmt::format("makes {:.3g} cells, more than {:.3g}", cells, kMaxCells),
+          "use larger cells");
 
   FieldMapSettings& m = out.maps;
   Names columns = field_column_names(dim, a.fields, species_names(scenario));
