@@ -8,6 +8,8 @@
 
 #include "analysis/field_test_systems.hpp"
 #include "macromd/analysis/thermo.hpp"
+#include "macromd/engine/build_model.hpp"
+#include "macromd/scenario/parse.hpp"
 
 namespace macromd {
 namespace {
@@ -146,6 +148,58 @@ TEST(FieldAverager, VirialPressureSummedOverTheBoxIsTheEnginesPressure3D) {
   s.pairs = PairTable({Species{"a", 1.0, 1.0, 1.0}}, 2.5);
   testing::add_random_particles(s, 250, 0.95, 4);
   expect_virial_sum_matches(std::move(s), 3.5, 5);
+}
+
+// Bonds (springs with dashpots) and gravity: the springs' virial is in the cells' pressure as
+// in the engine's; gravity adds energy but no virial.
+TEST(FieldAverager, VirialPressureSumIncludesBondsAsTheEngineDoes) {
+  const Scenario scenario = parse_scenario(R"(
+[simulation]
+dimension = 2
+[[stage]]
+steps = 10
+[box]
+hi = [30, 20]
+boundary = ["periodic", "reflecting"]
+[[species]]
+name = "a"
+[[body]]
+name = "sheet"
+species = "a"
+shape = { type = "rectangle", lo = [5, 5], hi = [25, 12] }
+lattice = { type = "square", spacing = 1.0 }
+temperature = 0.3
+bonds = { stiffness = 80.0, damping = 1.0, exclude_lj = false }
+[[gravity]]
+g = [0, -0.5]
+)",
+                                           "bonded.toml", ".");
+  Model<2> model = build_model<2>(scenario);
+  ASSERT_FALSE(model.system.bonds.empty());
+  auto averager =
+      std::make_unique<FieldAverager<2>>(settings(3.0), std::vector<std::unique_ptr<FieldSink>>{});
+  auto* fields = averager.get();
+  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
+  sim.add_observer(std::move(averager));
+  sim.setup();
+  sim.run(10);
+  const auto& w = *fields->last_window();
+  const auto& sys = sim.system();
+  const Thermo<2> thermo = measure_thermo(sys, sim.whole_step_velocities());
+  const double volume = sys.box.volume();
+  const double n_total = static_cast<double>(sys.particles.n_local());
+  const double engine = thermo.pressure - (2.0 * n_total - 2.0) * thermo.temperature / (2 * volume);
+  // Every particle is free: the kinetic part of a cell is n T (0 with a single sample).
+  double cells = 0.0;
+  for (std::size_t b = 0; b < w.table.rows; ++b) {
+    if (values(w, "valid")[b] == 0.0) continue;
+    const double t = values(w, "temperature")[b];
+    const double kinetic = std::isnan(t) ? 0.0 : values(w, "number_density")[b] * t;
+    cells += (values(w, "pressure")[b] - kinetic) * w.grid.cell_volume() / volume;
+  }
+  std::printf("bonded virial pressure: cells %.15g, engine %.15g\n", cells, engine);
+  EXPECT_NEAR(cells, engine, 1e-10 * std::abs(engine));
+  EXPECT_GT(std::abs(engine), 1e-3);
 }
 
 TEST(FieldAverager, WindowsAreAlignedToTheStepCountAndOnlyCompleteOnesAreWritten) {
