@@ -760,7 +760,7 @@ class Validator {
     }
     for (const auto& t : r.tables("field")) {
       out.fields.push_back(read_checked_later(t, kFieldKeys, "csv+vti", "fields"));
-      out.fields.back().options.try_emplace("cell_size", "2.0");  // toml++ prints 2.0 so too
+      out.fields.back().options.try_emplace("cell_size", "2.0");  // as toml++ prints 2.0
     }
     for (const auto& t : r.tables("profile"))
       out.profiles.push_back(read_checked_later(t, kProfileKeys, "csv", "profile"));
