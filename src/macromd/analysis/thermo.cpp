@@ -11,6 +11,8 @@ Thermo<D> measure_thermo(const System<D>& system, const NoDeduce<Columns<D>>& ve
   t.time = system.time;
   t.n = static_cast<std::int64_t>(n);
   t.lost = system.lost;
+  t.bonds_broken = static_cast<std::int64_t>(system.broken_bonds());
+  t.walls = system.walls;
 
   double kinetic = 0.0, potential = 0.0, virial = 0.0, free_mass = 0.0;
   Vec<D> free_momentum{};

@@ -7,6 +7,7 @@
 //   pressure         P = (2 K_th + W) / (D V), with W = sum over pairs of r_ij . f_ij (the
 //                    virial) and V the box volume (area in 2D);
 //   momentum         sum m v over all owned particles.
+// The potential energy and the virial include the Lennard-Jones walls (force/wall_force.hpp).
 // Energies are reported per particle (divided by N), as LAMMPS does with `thermo_modify norm yes`.
 #include <array>
 #include <cstdint>
@@ -30,7 +31,9 @@ struct Thermo {
   Vec<D> momentum{};
   std::int64_t lost = 0;
   std::int64_t neighbor_rebuilds = 0;
+  std::int64_t bonds_broken = 0;      // springs broken so far (System::broken_bonds)
   std::vector<ToolAccount<D>> tools;  // filled by the thermo log from the engine's ledger
+  std::vector<Wall> walls;            // analytic walls with their force and work
 };
 
 // `velocity` are the whole-step velocities of the owned particles; per-particle energies and

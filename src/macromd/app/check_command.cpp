@@ -43,12 +43,23 @@ int check_scenario(const Scenario& scenario) {
   }
   fmt::print("box: [{}] to [{}] ({})\n", lo, hi, boundary);
   fmt::print("bodies:\n");
-  std::size_t total = 0;
+  std::size_t total = 0, bonds = 0;
   for (const BodyReport& b : model.bodies) {
-    fmt::print("  {:<20} {:<6} {:>10} particles\n", b.name, b.role, b.particles);
+    fmt::print("  {:<20} {:<6} {:>10} particles{}\n", b.name, b.role, b.particles,
+               b.bonds > 0 ? fmt::format(", {} bonds", b.bonds) : "");
     total += b.particles;
+    bonds += b.bonds;
   }
-  fmt::print("  {:<27} {:>10} particles\n", "total", total);
+  fmt::print("  {:<27} {:>10} particles, {} bonds\n", "total", total, bonds);
+  for (const Wall& w : system.walls)
+    fmt::print("wall {}: {} plane {} = {} (side {}){}\n", w.name,
+               scenario.walls[&w - system.walls.data()].kind, kAxisName[w.axis], w.position,
+               scenario.walls[&w - system.walls.data()].side,
+               w.velocity != 0.0 ? fmt::format(", moving at {}", w.velocity) : "");
+  for (const Explosion<D>& e : model.explosions)
+    fmt::print("explosion {}: {} energy {} at t = {} ({} free particles in the region now)\n",
+               e.name, e.mode == ExplosionMode::kRadial ? "radial" : "thermal", e.energy, e.time,
+               explosion_members(system, e).size());
   fmt::print("pair table:\n  {:<12} {:<12} {:>10} {:>10} {:>10}\n", "species", "species", "epsilon",
              "sigma", "cutoff");
   const PairTable& pairs = system.pairs;
@@ -63,9 +74,13 @@ int check_scenario(const Scenario& scenario) {
                s.steps * scenario.simulation.timestep, s.tools_move ? "" : ", tools held",
                s.thermostat_every > 0 ? fmt::format(", thermostat T = {} every {}",
                                                     s.thermostat_temperature, s.thermostat_every)
-                                      : "");
+               : s.thermostat_type == "langevin"
+                   ? fmt::format(", Langevin T = {} damping {}", s.thermostat_temperature,
+                                 s.thermostat_damping)
+                   : "");
 
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
+  for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
   prepare_from_scenario(sim, scenario);
   const std::size_t bytes = engine_bytes(sim);
   fmt::print("memory: {:.1f} MB in the engine ({} ghosts, {} neighbour slots per particle)\n",

@@ -30,6 +30,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
+  for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
   prepare_from_scenario(sim,
                         scenario);  // the last input checks: nothing is written before they pass
 
@@ -94,6 +95,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     for (const StageSection& stage : scenario.stages) {
       sim.set_tools_move(stage.tools_move);
       sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every);
+      sim.set_langevin(stage.thermostat_temperature,
+                       stage.thermostat_type == "langevin" ? stage.thermostat_damping : 0.0);
       sim.run(stage.steps);
     }
     sim.finish();

@@ -10,6 +10,7 @@
 #include "macromd/core/group.hpp"
 #include "macromd/core/particles.hpp"
 #include "macromd/core/species.hpp"
+#include "macromd/core/wall.hpp"
 
 namespace macromd {
 
@@ -20,6 +21,7 @@ struct System {
   std::vector<Group<D>> groups{Group<D>{}};
   Particles<D> particles;
   std::vector<Bond> bonds;  // springs between particle ids (force/bond_force.hpp)
+  std::vector<Wall> walls;  // analytic planes (force/wall_force.hpp, integrate/wall_motion.hpp)
 
   std::int64_t step = 0;  // positions are at this whole step
   double time = 0.0;      // step * dt summed over stages

@@ -13,6 +13,7 @@
 #include "macromd/force/gravity.hpp"
 #include "macromd/force/lennard_jones.hpp"
 #include "macromd/force/pair_force.hpp"
+#include "macromd/force/wall_force.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/scene/bonds.hpp"
@@ -241,6 +242,85 @@ Selection make_selection(const SelectionSpec& spec, const Scenario& scenario,
   return s;
 }
 
+Wall make_wall(const WallSection& w, const Scenario& scenario, const PairTable& pairs) {
+  Wall wall;
+  wall.name = w.name;
+  wall.axis = w.axis;
+  wall.position = w.position;
+  wall.side = w.side == "lo" ? WallSide::kLo : w.side == "hi" ? WallSide::kHi : WallSide::kBoth;
+  wall.kind = w.kind == "lj93"    ? WallKind::kLj93
+              : w.kind == "lj104" ? WallKind::kLj104
+                                  : WallKind::kReflecting;
+  wall.epsilon = w.epsilon;
+  wall.sigma = w.sigma;
+  wall.cutoff = w.cutoff.value_or(scenario.simulation.cutoff * w.sigma);
+  wall.velocity = w.velocity;
+  wall.start_time = w.start;
+  if (w.stop) wall.stop_time = *w.stop;
+  if (!w.species.empty()) {
+    wall.species.assign(static_cast<std::size_t>(pairs.size()), 0);
+    for (const std::string& name : w.species) wall.species[pairs.find(name)] = 1;
+  }
+  return wall;
+}
+
+// Free particles must start on the side of a one-sided wall that it acts on (a particle on the
+// other side would never feel it), and away from a soft wall's singular core.
+template <int D>
+void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>& system,
+                      const SimulationSection& sim) {
+  const auto& p = system.particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    if (system.groups[p.group[i]].motion != Motion::kFree || !wall.acts_on(p.species[i])) continue;
+    const double d = p.x[wall.axis][i] - wall.position;
+    const bool wrong = (wall.side == WallSide::kLo && d < 0.0) ||
+                       (wall.side == WallSide::kHi && d > 0.0);
+    const std::string axis = kAxisName[wall.axis];
+    if (wrong)
+      throw InputError(
+          fmt::format("wall '{}': particle {} of body '{}' starts at {} = {}, on the side of the "
+                      "wall it does not act on (side = \"{}\" acts on particles {} {} = {})",
+                      wall.name, p.id[i], system.groups[p.group[i]].name, axis,
+                      p.x[wall.axis][i], spec.side, spec.side == "lo" ? "above" : "below", axis,
+                      wall.position),
+          spec.origin.of("position"),
+          "move the wall, or use side = \"both\" (or the other side)");
+    const double limit = sim.min_start_distance * wall.sigma;
+    if (wall.kind != WallKind::kReflecting && !sim.allow_close_start && std::abs(d) < limit)
+      throw InputError(
+          fmt::format("wall '{}': particle {} of body '{}' starts {:.4g} from the wall, closer "
+                      "than {} sigma ({:.4g}): the wall would throw it away",
+                      wall.name, p.id[i], system.groups[p.group[i]].name, std::abs(d),
+                      sim.min_start_distance, limit),
+          spec.origin.of("position"), "move the wall or the body");
+  }
+}
+
+// The explosion of a scenario table, refused when its region holds no free particle at the
+// start (a blast that would find nothing to push is a mistake in the file).
+template <int D>
+Explosion<D> make_explosion(const ExplosionSection& e, int index, const System<D>& system) {
+  Explosion<D> blast;
+  blast.name = e.name;
+  blast.time = e.time;
+  blast.region = make_shape<D>(e.region);
+  blast.center = to_vec<D>(e.center);
+  blast.energy = e.energy;
+  blast.mode = e.mode == "thermal" ? ExplosionMode::kThermal : ExplosionMode::kRadial;
+  blast.index = index;
+  const std::size_t members = explosion_members(system, blast).size();
+  const std::size_t needed = blast.mode == ExplosionMode::kThermal ? 2 : 1;
+  if (members < needed)
+    throw InputError(fmt::format("explosion '{}': its region holds {} free particle{} at the "
+                                 "start{}",
+                                 e.name, members, members == 1 ? "" : "s",
+                                 members == 0 ? ", so there is nothing to push"
+                                              : "; a thermal blast needs two"),
+                     e.region.origin.table,
+                     "move or enlarge the region so that it covers part of a free body");
+  return blast;
+}
+
 template <int D>
 void check_timestep(const Scenario& scenario, const System<D>& system, const EngineSettings& es) {
   // The neighbour list tolerates skin/2 of motion between checks: a first step that moves a
@@ -352,6 +432,17 @@ Model<D> build_model(const Scenario& scenario) {
   for (const DragSection& drag : scenario.drag)
     model.forces.add(
         std::make_unique<Drag<D>>(drag.gamma, make_selection(drag.select, scenario, system.pairs)));
+  for (const WallSection& w : scenario.walls) {
+    system.walls.push_back(make_wall(w, scenario, system.pairs));
+    check_wall_start(w, system.walls.back(), system, scenario.simulation);
+  }
+  const bool lj_walls = std::any_of(system.walls.begin(), system.walls.end(),
+                                    [](const Wall& w) { return w.kind != WallKind::kReflecting; });
+  if (lj_walls) model.forces.add(std::make_unique<WallForce<D>>());
+  for (std::size_t e = 0; e < scenario.explosions.size(); ++e)
+    model.explosions.push_back(
+        make_explosion<D>(scenario.explosions[e], static_cast<int>(e), system));
+  model.settings.seed = scenario.simulation.seed;
   model.settings.dt = scenario.simulation.timestep;
   model.settings.skin = scenario.simulation.skin;
   model.settings.min_start_distance = scenario.simulation.min_start_distance;

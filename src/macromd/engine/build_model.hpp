@@ -2,7 +2,7 @@
 // Builds what the engine runs from a scenario: the box, the pair table, one group per body
 // (with its motion rule) and the particles of every body (filled shapes or imported files),
 // with the bonds of bodies that have them, then the force terms (pairs, bonds, gravity, drag)
-// and engine settings. Every check that needs particles is made here
+// and engine settings; analytic walls (into the system, and their force term) and explosions. Every check that needs particles is made here
 // and reported at the scenario position of the key at fault: a body outside the box, bodies
 // that overlap, a body with no particles, a cutoff too long for the box, a timestep that would
 // move a particle too far in the first step.
@@ -30,6 +30,7 @@ struct Model {
   ForceField<D> forces;
   EngineSettings settings;
   std::vector<BodyReport> bodies;
+  std::vector<Explosion<D>> explosions;  // hand to Simulation::add_explosion
 };
 
 template <int D>

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "macromd/core/error.hpp"
+#include "macromd/integrate/langevin.hpp"
 #include "macromd/integrate/velocity_rescale.hpp"
+#include "macromd/integrate/wall_motion.hpp"
 
 namespace macromd {
 
@@ -139,6 +141,7 @@ template <int D>
 void Simulation<D>::setup() {
   if (ready_) return;
   prepare();
+  fire_due_explosions();
   const Due due = due_at(system_.step);
   if (due.any) notify(system_.step, due.state);
   ready_ = true;
@@ -156,7 +159,12 @@ void Simulation<D>::run(std::int64_t steps) {
     neighbors_.update_if_needed(system_);  // Verlet list with skin; ghosts follow
     const Due due = due_at(system_.step);
     forces_.compute(system_, neighbors_, due.state);  // F(n+1); energies if observed
+    if (langevin_damping_ > 0.0)
+      add_langevin_forces(system_, langevin_temperature_, langevin_damping_, integrator_.dt(),
+                          settings_.seed);
+    if (!system_.walls.empty()) settle_walls(system_, integrator_.dt());  // walls' work
     if (!tools_.empty()) tools_.after_forces(system_, integrator_.dt(), neighbors_.rebuilds());
+    if (!explosions_.empty()) fire_due_explosions();
     if (due.any) notify(last, due.state);
   }
 }
@@ -168,8 +176,36 @@ void Simulation<D>::set_thermostat(double temperature, std::int64_t every) {
 }
 
 template <int D>
+void Simulation<D>::set_langevin(double temperature, double damping) {
+  langevin_temperature_ = temperature;
+  langevin_damping_ = damping;
+}
+
+template <int D>
+void Simulation<D>::add_explosion(Explosion<D> explosion) {
+  explosions_.push_back(std::move(explosion));
+}
+
+template <int D>
+void Simulation<D>::fire_due_explosions() {
+  // Due at the first whole step whose time is not before the explosion's (a step's time is
+  // exact to round-off, hence the tolerance of a millionth of a step).
+  const double now = system_.time + 1e-6 * integrator_.dt();
+  for (auto it = explosions_.begin(); it != explosions_.end();) {
+    if (it->time > now) {
+      ++it;
+      continue;
+    }
+    integrator_.whole_step_velocities(system_, velocity_scratch_);
+    explode(system_, *it, velocity_scratch_, settings_.seed);
+    it = explosions_.erase(it);
+  }
+}
+
+template <int D>
 void Simulation<D>::set_tools_move(bool move) {
   for (auto& g : system_.groups) g.moving = move;
+  for (auto& w : system_.walls) w.moving = move;  // moving walls are tools too
 }
 
 template <int D>

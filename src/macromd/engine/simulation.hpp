@@ -11,6 +11,7 @@
 #include "macromd/core/system.hpp"
 #include "macromd/engine/observer.hpp"
 #include "macromd/force/force_term.hpp"
+#include "macromd/integrate/explosion.hpp"
 #include "macromd/integrate/leap_frog.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
 
@@ -23,6 +24,7 @@ struct EngineSettings {
   // the repulsion would throw them apart at once.
   double min_start_distance = 0.5;
   bool allow_close_start = false;
+  std::uint64_t seed = 1;  // of the run's random numbers (Langevin, thermal explosions)
 };
 
 template <int D>
@@ -47,7 +49,13 @@ class Simulation {
   // Stage controls. A thermostat rescales the free particles to `temperature` every `every`
   // steps (every = 0 switches it off); tools_move holds kinematic groups still when false.
   void set_thermostat(double temperature, std::int64_t every);
+  // A Langevin thermostat (integrate/langevin.hpp) on the free particles from the next force
+  // evaluation on; damping = 0 switches it off.
+  void set_langevin(double temperature, double damping);
   void set_tools_move(bool move);
+  // A one-shot event, applied at the first whole step at or after its time (before observers
+  // of that step look).
+  void add_explosion(Explosion<D> explosion);
 
   [[nodiscard]] const System<D>& system() const { return system_; }
   [[nodiscard]] System<D>& mutable_system() { return system_; }
@@ -64,6 +72,7 @@ class Simulation {
   };
   [[nodiscard]] Due due_at(std::int64_t step) const;
   void notify(std::int64_t last_step, bool with_state);
+  void fire_due_explosions();
 
   System<D> system_;
   ForceField<D> forces_;
@@ -77,6 +86,9 @@ class Simulation {
   bool ready_ = false;
   double thermostat_temperature_ = 0.0;
   std::int64_t thermostat_every_ = 0;
+  double langevin_temperature_ = 0.0;
+  double langevin_damping_ = 0.0;
+  std::vector<Explosion<D>> explosions_;  // not yet applied
 };
 
 // Two particles that start too close, by global id: an InputError that callers who know where

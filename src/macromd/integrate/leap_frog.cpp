@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "macromd/core/boundary_rules.hpp"
+#include "macromd/integrate/wall_motion.hpp"
 
 namespace macromd {
 namespace {
@@ -76,6 +77,7 @@ void LeapFrog<D>::advance(System<D>& system) const {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) x[i] += v[i] * dt;
   }
+  if (!system.walls.empty()) move_walls(system, dt_);  // analytic walls; reflecting ones bounce
   reflect_at_walls(system);
   ++system.step;
   system.time = origin_time_ + static_cast<double>(system.step - origin_step_) * dt_;

@@ -25,16 +25,21 @@ ThermoLog<D>::~ThermoLog() {
 }
 
 template <int D>
-std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools) {
+std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools,
+                                     const std::vector<Wall>& walls) {
   std::string h =
       "step,time,n_particles,temperature,kinetic_energy,potential_energy,total_energy,pressure";
   for (int d = 0; d < D; ++d) h += fmt::format(",momentum_{}", kAxisName[d]);
-  h += ",lost,neighbor_rebuilds";
+  h += ",lost,neighbor_rebuilds,bonds_broken";
   for (const ToolAccount<D>& a : tools) {
     const std::string prefix = fmt::format("{}.{}.", a.kinematic ? "tool" : "fixed", a.name);
     for (int d = 0; d < D; ++d) h += fmt::format(",{}force_{}", prefix, kAxisName[d]);
     if (a.kinematic) h += fmt::format(",{0}work,{0}travel,{0}penetration", prefix);
   }
+  // A plane without friction feels only a normal force: one force column, along its axis.
+  for (const Wall& w : walls)
+    h += fmt::format(",wall.{0}.force_{1},wall.{0}.work,wall.{0}.position", w.name,
+                     kAxisName[w.axis]);
   return h;
 }
 
@@ -44,11 +49,12 @@ std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
       fmt::format("{},{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}", t.step, t.time, t.n,
                   t.temperature, t.kinetic_energy, t.potential_energy, t.total_energy, t.pressure);
   for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", t.momentum[d]);
-  r += fmt::format(",{},{}", t.lost, t.neighbor_rebuilds);
+  r += fmt::format(",{},{},{}", t.lost, t.neighbor_rebuilds, t.bonds_broken);
   for (const ToolAccount<D>& a : t.tools) {
     for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", a.force[d]);
     if (a.kinematic) r += fmt::format(",{:.15g},{:.15g},{:.15g}", a.work, a.travel, a.penetration);
   }
+  for (const Wall& w : t.walls) r += fmt::format(",{:.15g},{:.15g},{:.15g}", w.force, w.work, w.position);
   return r;
 }
 
@@ -60,7 +66,7 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   history_.push_back(t);
   if (csv_ && !header_written_) {
     // The tool columns are known only once the engine has opened its ledger.
-    std::fputs((csv_header(t.tools) + "\n").c_str(), csv_);
+    std::fputs((csv_header(t.tools, t.walls) + "\n").c_str(), csv_);
     header_written_ = true;
   }
   if (csv_) {

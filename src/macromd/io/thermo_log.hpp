@@ -4,9 +4,10 @@
 //
 // thermo.csv columns (reduced units, energies per particle):
 //   step, time, n_particles, temperature, kinetic_energy, potential_energy, total_energy,
-//   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds,
+//   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds, bonds_broken,
 //   then per tool  tool.<name>.force_x, .force_y[, .force_z], .work, .travel, .penetration
 //   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
+//   and per analytic wall  wall.<name>.force_<axis>, .work, .position  (core/wall.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
 #include <cstdio>
@@ -32,7 +33,8 @@ class ThermoLog final : public Observer<D> {
   [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
   // Printed before each table line (e.g. to clear a live progress line).
   void set_table_line_prefix(std::string prefix) { line_prefix_ = std::move(prefix); }
-  [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools);
+  [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools,
+                                              const std::vector<Wall>& walls = {});
   [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
 
  private:

@@ -62,6 +62,10 @@ Kind kind_of(const std::string& key) {
   if (key == "image") return {"image", "images", false};
   if (key == "field") return {"field", "fields", false};
   if (key == "parts") return {"part", "parts", false};
+  if (key == "gravity") return {"gravity", "gravity tables", false};
+  if (key == "drag") return {"drag", "drag tables", false};
+  if (key == "wall") return {"wall", "walls", true};
+  if (key == "explosion") return {"explosion", "explosions", true};
   return {"element", "elements", false};
 }
 
@@ -69,7 +73,9 @@ Kind kind_of(const std::string& key) {
 // element that is not there.
 bool is_table_array_path(const std::string& path) {
   static const std::vector<std::string> paths = {
-      "stage", "species", "pair", "body", "output.trajectory", "output.image", "output.field"};
+      "stage",   "species", "pair",      "body",
+      "gravity", "drag",    "wall",      "explosion",
+      "output.trajectory", "output.image", "output.field"};
   return std::find(paths.begin(), paths.end(), path) != paths.end();
 }
 

@@ -28,8 +28,8 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage",   "box",  "species", "pair",
-                         "body",       "gravity", "drag", "output"};
+const Names kSections = {"simulation", "stage", "box",  "species", "pair",      "body",
+                         "gravity",    "drag",  "wall", "explosion", "output"};
 const Names kSimulationKeys = {"name",
                                "dimension",
                                "seed",
@@ -39,7 +39,8 @@ const Names kSimulationKeys = {"name",
                                "min_start_distance",
                                "allow_close_start"};
 const Names kStageKeys = {"name", "steps", "time", "tools_move", "thermostat"};
-const Names kThermostatKeys = {"temperature", "every"};
+const Names kThermostatKeys = {"type", "temperature", "every", "damping"};
+const Names kThermostatTypes = {"rescale", "langevin"};
 const Names kBoxKeys = {"lo", "hi", "boundary"};
 const Names kBoundaries = {"periodic", "reflecting", "open"};
 const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
@@ -49,6 +50,13 @@ const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",
 const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj"};
 const Names kGravityKeys = {"g", "species", "bodies"};
 const Names kDragKeys = {"gamma", "species", "bodies"};
+const Names kWallKeys = {"name",    "axis",   "position", "side",  "kind", "epsilon",
+                         "sigma",   "cutoff", "velocity", "start", "stop", "species"};
+const Names kWallKinds = {"lj93", "lj104", "reflecting"};
+const Names kWallSides = {"lo", "hi", "both"};
+const Names kAxes = {"x", "y", "z"};
+const Names kExplosionKeys = {"name", "time", "region", "center", "energy", "mode"};
+const Names kExplosionModes = {"radial", "thermal"};
 const Names kRoles = {"free", "fixed", "tool"};
 const Names kShapeTypes = {"rectangle", "box",        "disc",  "sphere",    "ring",
                            "polygon",   "half-space", "union", "difference"};
@@ -172,6 +180,8 @@ class Validator {
     read_bodies();
     read_gravity();
     read_drag();
+    read_walls();
+    read_explosions();
     read_output();
     return std::move(scenario_);
   }
@@ -376,8 +386,20 @@ class Validator {
         const TableReader t = r.sub("thermostat");
         t.allow_only(kThermostatKeys);
         t.require("temperature");
+        s.thermostat_type = t.choice("type", kThermostatTypes, "thermostat type").value_or("rescale");
         s.thermostat_temperature = non_negative(t, "temperature", 0.0);
-        s.thermostat_every = positive_integer(t, "every", 10);
+        if (s.thermostat_type == "langevin") {
+          if (t.has("every"))
+            t.fail_key("every", "a Langevin thermostat acts every step",
+                       "its strength is set by damping, the friction time");
+          t.require("damping", "for example damping = 1.0 (tau)");
+          s.thermostat_damping = positive(t, "damping", 0.0);
+        } else {
+          if (t.has("damping"))
+            t.fail_key("damping", "only a Langevin thermostat has a damping time",
+                       "type = \"langevin\", or every = N for velocity rescaling");
+          s.thermostat_every = positive_integer(t, "every", 10);
+        }
       }
       s.origin = r.origin();
       scenario_.stages.push_back(std::move(s));
@@ -572,6 +594,13 @@ class Validator {
       b.role = r.choice("role", kRoles, "role").value_or(b.role);
       b.velocity = r.vector("velocity", dim()).value_or(std::vector<double>(dim(), 0.0));
       b.temperature = non_negative(r, "temperature", b.temperature);
+      if (b.role != "free" && r.has("temperature")) {
+        r.fail_key("temperature",
+                   fmt::format("a {} body does not move by Newton's equations, so it has no "
+                               "temperature",
+                               b.role),
+                   "give temperatures to free bodies only");
+      }
       if (b.role == "tool") {
         if (!r.has("velocity")) {
           r.fail_table("a kinematic tool needs a velocity",
@@ -662,6 +691,84 @@ class Validator {
       drag.select = read_selection(r);
       drag.origin = r.origin();
       scenario_.drag.push_back(std::move(drag));
+    }
+  }
+
+  void read_walls() {
+    std::map<std::string, SourcePosition> seen;
+    auto tables = root_.tables("wall");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      TableReader& r = tables[i];
+      WallSection w;
+      w.name = read_name(r, "wall", fmt::format("wall{}", i + 1), kWallKeys, seen);
+      r.require("axis", dim() == 2 ? "axis = \"x\" or \"y\"" : "axis = \"x\", \"y\" or \"z\"");
+      const std::string axis = *r.choice("axis", kAxes, "axis");
+      w.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+      r.check(static_cast<std::size_t>(w.axis) < dim(), "axis",
+              fmt::format("the scenario is {}D: it has no {} axis", dim(), axis),
+              dim() == 2 ? "use x or y" : "");
+      r.check(scenario_.box.boundary[w.axis] != "periodic", "axis",
+              fmt::format("the box is periodic along {}: particles would come round to the "
+                          "wall's other side",
+                          axis),
+              fmt::format("make [box] boundary along {} reflecting or open", axis));
+      r.require("position");
+      w.position = *r.number("position");
+      const double lo = scenario_.box.lo[w.axis], hi = scenario_.box.hi[w.axis];
+      r.check(w.position >= lo && w.position <= hi, "position",
+              fmt::format("{} is outside the box, which spans [{}, {}] along {}", w.position, lo,
+                          hi, axis));
+      w.side = r.choice("side", kWallSides, "wall side").value_or(w.side);
+      r.require("kind", "kind = \"lj93\", \"lj104\" or \"reflecting\"");
+      w.kind = *r.choice("kind", kWallKinds, "wall kind");
+      if (w.kind == "reflecting") {
+        for (const char* key : {"epsilon", "sigma", "cutoff"})
+          if (r.has(key))
+            r.fail_key(key, fmt::format("a reflecting wall has no {}; it only mirrors", key),
+                       "kind = \"lj93\" or \"lj104\" for a soft wall");
+      } else {
+        w.epsilon = positive(r, "epsilon", w.epsilon);
+        w.sigma = positive(r, "sigma", w.sigma);
+        w.cutoff = optional_positive(r, "cutoff");
+      }
+      w.velocity = r.number("velocity").value_or(0.0);
+      w.start = non_negative(r, "start", w.start);
+      if (const auto stop = r.number("stop")) {
+        r.check(*stop > w.start, "stop", fmt::format("must be > start ({}), got {}", w.start, *stop));
+        w.stop = stop;
+      }
+      w.species = name_list(r, "species", species_names(), "species", {});
+      w.origin = r.origin();
+      scenario_.walls.push_back(std::move(w));
+    }
+  }
+
+  void read_explosions() {
+    std::map<std::string, SourcePosition> seen;
+    auto tables = root_.tables("explosion");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      TableReader& r = tables[i];
+      ExplosionSection e;
+      e.name = read_name(r, "explosion", fmt::format("explosion{}", i + 1), kExplosionKeys, seen);
+      e.time = non_negative(r, "time", e.time);
+      r.require("region", "for example region = { type = \"disc\", center = [20, 20], radius = 5 }");
+      e.region = read_shape(r.sub("region"));
+      const bool round = e.region.type == "disc" || e.region.type == "sphere" || e.region.type == "ring";
+      e.mode = r.choice("mode", kExplosionModes, "explosion mode").value_or(e.mode);
+      if (r.has("center") && e.mode == "thermal") {
+        r.fail_key("center", "a thermal explosion has no center: it heats the region evenly");
+      } else if (r.has("center")) {
+        e.center = *r.vector("center", dim());
+      } else if (round) {
+        e.center = e.region.center;
+      } else if (e.mode == "radial") {
+        r.fail_table(fmt::format("a radial explosion in a {} region needs a center", e.region.type),
+                     "center = [...], the point the blast pushes away from");
+      }
+      r.require("energy", "for example energy = 500.0 (epsilon)");
+      e.energy = positive(r, "energy", 0.0);
+      e.origin = r.origin();
+      scenario_.explosions.push_back(std::move(e));
     }
   }
 

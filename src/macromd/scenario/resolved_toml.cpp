@@ -131,7 +131,10 @@ std::string to_resolved_toml(const Scenario& s) {
     out += fmt::format("\n[[stage]]\nname = {}\nsteps = {}  # time {:.6g}\n", toml_string(st.name),
                        st.steps, static_cast<double>(st.steps) * sim.timestep);
     out += fmt::format("tools_move = {}\n", st.tools_move);
-    if (st.thermostat_every > 0) {
+    if (st.thermostat_type == "langevin") {
+      out += fmt::format("thermostat = {{ type = \"langevin\", temperature = {}, damping = {} }}\n",
+                         toml_float(st.thermostat_temperature), toml_float(st.thermostat_damping));
+    } else if (st.thermostat_every > 0) {
       out += fmt::format("thermostat = {{ temperature = {}, every = {} }}\n",
                          toml_float(st.thermostat_temperature), st.thermostat_every);
     }
@@ -163,6 +166,25 @@ std::string to_resolved_toml(const Scenario& s) {
   for (const auto& d : s.drag) {
     out += fmt::format("\n[[drag]]\ngamma = {}\n", toml_float(d.gamma));
     out += selection_text(d.select);
+  }
+
+  for (const auto& w : s.walls) {
+    out += fmt::format("\n[[wall]]\nname = {}\naxis = \"{}\"\nposition = {}\nside = {}\nkind = {}\n",
+                       toml_string(w.name), "xyz"[w.axis], toml_float(w.position),
+                       toml_string(w.side), toml_string(w.kind));
+    if (w.kind != "reflecting") {
+      out += fmt::format("epsilon = {}\nsigma = {}\n", toml_float(w.epsilon), toml_float(w.sigma));
+      if (w.cutoff) out += fmt::format("cutoff = {}\n", toml_float(*w.cutoff));
+    }
+    out += fmt::format("velocity = {}\nstart = {}\n", toml_float(w.velocity), toml_float(w.start));
+    if (w.stop) out += fmt::format("stop = {}\n", toml_float(*w.stop));
+    if (!w.species.empty()) out += fmt::format("species = {}\n", toml_strings(w.species));
+  }
+  for (const auto& e : s.explosions) {
+    out += fmt::format("\n[[explosion]]\nname = {}\ntime = {}\nregion = {}\n", toml_string(e.name),
+                       toml_float(e.time), shape_text(e.region));
+    if (e.mode == "radial") out += fmt::format("center = {}\n", toml_floats(e.center));
+    out += fmt::format("energy = {}\nmode = {}\n", toml_float(e.energy), toml_string(e.mode));
   }
 
   out += fmt::format("\n[output]\nthermo = {}\n", s.output.thermo);

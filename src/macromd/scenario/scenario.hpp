@@ -48,6 +48,10 @@ struct StageSection {
   // free particles are rescaled to `thermostat_temperature`. Disabled when every == 0.
   double thermostat_temperature = 0.0;
   std::int64_t thermostat_every = 0;
+  // thermostat.type: "rescale" (the above) or "langevin" (integrate/langevin.hpp), which acts
+  // every step with friction time `thermostat_damping` (tau). Empty: no thermostat.
+  std::string thermostat_type;
+  double thermostat_damping = 0.0;
   Origin origin;
 };
 
@@ -153,6 +157,33 @@ struct DragSection {   // viscous drag, F = -gamma v
   Origin origin;
 };
 
+// An analytic wall (core/wall.hpp): a plane normal to `axis` at `position`.
+struct WallSection {
+  std::string name;
+  int axis = 0;  // from "x", "y", "z"
+  double position = 0.0;
+  std::string side = "both";  // lo (a floor: acts above it), hi (a ceiling), both
+  std::string kind;           // lj93, lj104, reflecting
+  double epsilon = 1.0, sigma = 1.0;
+  std::optional<double> cutoff;  // unset: simulation.cutoff * sigma
+  double velocity = 0.0;         // along +axis, sigma / tau
+  double start = 0.0;
+  std::optional<double> stop;
+  std::vector<std::string> species;  // empty: every species
+  Origin origin;
+};
+
+// A one-shot deposit of kinetic energy in a region (integrate/explosion.hpp).
+struct ExplosionSection {
+  std::string name;
+  double time = 0.0;            // applied at the first whole step at or after it, tau
+  ShapeSpec region;             // the free particles inside it at that step
+  std::vector<double> center;   // of a radial blast; default the centre of a disc/sphere region
+  double energy = 0.0;          // added kinetic energy, epsilon
+  std::string mode = "radial";  // radial, thermal
+  Origin origin;
+};
+
 struct OutputSpec {    // one trajectory / field / image output
   std::string format;  // trajectory: extxyz, lammps-dump, vtu, h5md; image: png; field: vti, csv
   std::int64_t every = 0;
@@ -179,6 +210,8 @@ struct Scenario {
   std::vector<BodySection> bodies;  // at least one
   std::vector<GravitySection> gravity;
   std::vector<DragSection> drag;
+  std::vector<WallSection> walls;
+  std::vector<ExplosionSection> explosions;
   OutputSection output;
 
   [[nodiscard]] std::int64_t total_steps() const {

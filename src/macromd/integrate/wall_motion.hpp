@@ -1,0 +1,27 @@
+#pragma once
+// The motion rule of analytic walls (core/wall.hpp) and the books of their work.
+//
+// move_walls runs inside the leap-frog step, after the drift to r(n+1): each wall moves by
+// u dt, with u its prescribed velocity at the start of the step (as kinematic groups do), and a
+// reflecting wall then mirrors every selected free particle that has crossed it to the side it
+// belongs on, x -> 2 X(n+1) - x, and reflects its normal velocity in the wall's frame,
+// v -> 2u - v. For a fixed wall (u = 0) this is specular reflection and keeps |v|: no energy
+// is made or lost. The kinetic energy a reflection adds, m (v'^2 - v^2) / 2 = 2 m u (u - v),
+// is the work of a moving reflecting wall, booked exactly; the momentum it gives the particles
+// divided by dt is the force on the wall for that step.
+//
+// settle_walls runs after F(n+1): for a Lennard-Jones wall the work of the step is the
+// trapezoid  W += -(F(n) + F(n+1))/2 u dt  with F the force on the wall, the same rule as a
+// tool's (analysis/tool_ledger.hpp), so that total energy(t) - total energy(0) = W(t) up to
+// O(dt^2). Particles are visited serially in index order: deterministic for any thread count.
+#include "macromd/core/system.hpp"
+
+namespace macromd {
+
+template <int D>
+void move_walls(System<D>& system, double dt);
+
+template <int D>
+void settle_walls(System<D>& system, double dt);
+
+}  // namespace macromd
