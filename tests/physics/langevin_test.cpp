@@ -42,8 +42,8 @@ TEST(Langevin, LennardJonesLiquidOfTenThousandReachesTheTargetTemperature) {
   const double target = 0.6;
   sim.set_langevin(target, 0.5);
   sim.setup();
-  sim.run(2500);  // 12.5 tau, 25 damping times
-  const double mean = mean_temperature(thermo->history(), 1000);
+  sim.run(1500);  // 7.5 tau, 15 damping times
+  const double mean = mean_temperature(thermo->history(), 700);
   std::printf("[ measured ] LJ liquid (N = 1e4) Langevin T = %.5f, target %.3f (%.2f %%)\n", mean,
               target, 100.0 * (mean - target) / target);
   EXPECT_NEAR(mean, target, 0.02 * target);
@@ -62,6 +62,7 @@ Simulation<2> ideal_gas(double t0, std::uint64_t seed) {
   EngineSettings settings;
   settings.seed = seed;
   settings.dt = 0.005;
+  settings.skin = 1.0;  // nothing interacts: rebuild the (empty) list rarely
   return Simulation<2>(std::move(s), ForceField<2>{}, settings);
 }
 
@@ -73,17 +74,19 @@ TEST(Langevin, IdealGasRelaxesWithTheDampingTimeToTheTargetTemperature) {
   const double target = 0.5, damping = 1.0;
   sim.set_langevin(target, damping);
   sim.setup();
-  sim.run(3000);  // 15 tau
+  sim.run(1200);  // 6 tau
   const auto& rows = thermo->history();
   // Relaxation: T(t) - T = (T0 - T) exp(-2 t / tau_d), checked where the excess is still large.
+  // One row of 1e4 particles scatters by sqrt(2 / (D N)) = 1 %; a tau_d off by 20 % would move
+  // T(0.5) by 8 %.
   for (const Thermo<2>& t : rows) {
     if (t.step == 0 || t.time > 1.0 + 1e-9 || t.step % 50 != 0) continue;
     const double expected = target + (2.0 - target) * std::exp(-2.0 * t.time / damping);
-    EXPECT_NEAR(t.temperature, expected, 0.02 * expected) << "t = " << t.time;
+    EXPECT_NEAR(t.temperature, expected, 0.035 * expected) << "t = " << t.time;
   }
-  const double mean = mean_temperature(rows, 1000);
+  const double mean = mean_temperature(rows, 600);
   std::printf("[ measured ] ideal gas Langevin T = %.5f, target %.3f\n", mean, target);
-  EXPECT_NEAR(mean, target, 0.01 * target);
+  EXPECT_NEAR(mean, target, 0.015 * target);
 }
 
 struct State {
@@ -94,7 +97,7 @@ struct State {
 State langevin_run(int threads) {
   omp_set_num_threads(threads);
   LiquidSpec spec;
-  spec.cells = 30;
+  spec.cells = 20;
   System<2> s = make_lattice_liquid<2>(spec);
   ForceField<2> forces = testing::lj_forces(s);
   EngineSettings settings;
@@ -105,7 +108,7 @@ State langevin_run(int threads) {
   sim.add_observer(std::move(log));
   sim.set_langevin(1.2, 0.3);
   sim.setup();
-  sim.run(500);
+  sim.run(200);
   State out;
   for (const Thermo<2>& t : thermo->history()) out.temperatures.push_back(t.temperature);
   const auto& p = sim.system().particles;

@@ -29,7 +29,8 @@ TEST_P(ResolvedToml, IsIdempotent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ResolvedToml,
-                         ::testing::Values("complete.toml", "minimal.toml", "complete3d.toml"),
+                         ::testing::Values("complete.toml", "minimal.toml", "complete3d.toml",
+                                           "physics_keys.toml"),
                          [](const auto& info) {
                            std::string name = info.param.substr(0, info.param.find('.'));
                            return name;

@@ -50,6 +50,8 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.stages[i].tools_move, b.stages[i].tools_move);
     EXPECT_EQ(a.stages[i].thermostat_temperature, b.stages[i].thermostat_temperature);
     EXPECT_EQ(a.stages[i].thermostat_every, b.stages[i].thermostat_every);
+    EXPECT_EQ(a.stages[i].thermostat_type, b.stages[i].thermostat_type);
+    EXPECT_EQ(a.stages[i].thermostat_damping, b.stages[i].thermostat_damping);
   }
 
   EXPECT_EQ(a.box.lo, b.box.lo);
@@ -124,6 +126,35 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.drag[i].gamma, b.drag[i].gamma);
     EXPECT_EQ(a.drag[i].select.species, b.drag[i].select.species);
     EXPECT_EQ(a.drag[i].select.bodies, b.drag[i].select.bodies);
+  }
+
+  ASSERT_EQ(a.walls.size(), b.walls.size());
+  for (std::size_t i = 0; i < a.walls.size(); ++i) {
+    const WallSection& x = a.walls[i];
+    const WallSection& y = b.walls[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.axis, y.axis);
+    EXPECT_EQ(x.position, y.position);
+    EXPECT_EQ(x.side, y.side);
+    EXPECT_EQ(x.kind, y.kind);
+    EXPECT_EQ(x.epsilon, y.epsilon);
+    EXPECT_EQ(x.sigma, y.sigma);
+    EXPECT_EQ(x.cutoff, y.cutoff);
+    EXPECT_EQ(x.velocity, y.velocity);
+    EXPECT_EQ(x.start, y.start);
+    EXPECT_EQ(x.stop, y.stop);
+    EXPECT_EQ(x.species, y.species);
+  }
+  ASSERT_EQ(a.explosions.size(), b.explosions.size());
+  for (std::size_t i = 0; i < a.explosions.size(); ++i) {
+    const ExplosionSection& x = a.explosions[i];
+    const ExplosionSection& y = b.explosions[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.time, y.time);
+    expect_same_shape(x.region, y.region);
+    EXPECT_EQ(x.center, y.center);
+    EXPECT_EQ(x.energy, y.energy);
+    EXPECT_EQ(x.mode, y.mode);
   }
 
   EXPECT_EQ(a.output.thermo, b.output.thermo);

@@ -594,7 +594,8 @@ class Validator {
       b.role = r.choice("role", kRoles, "role").value_or(b.role);
       b.velocity = r.vector("velocity", dim()).value_or(std::vector<double>(dim(), 0.0));
       b.temperature = non_negative(r, "temperature", b.temperature);
-      if (b.role != "free" && r.has("temperature")) {
+      // Zero is harmless (and older resolved files write it for every body).
+      if (b.role != "free" && b.temperature > 0.0) {
         r.fail_key("temperature",
                    fmt::format("a {} body does not move by Newton's equations, so it has no "
                                "temperature",

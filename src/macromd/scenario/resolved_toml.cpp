@@ -149,8 +149,9 @@ std::string to_resolved_toml(const Scenario& s) {
       if (b.shape) out += fmt::format("shape = {}\n", shape_text(*b.shape));
       if (b.lattice) out += fmt::format("lattice = {}\n", lattice_text(*b.lattice));
     }
-    out += fmt::format("velocity = {}\ntemperature = {}\nrole = {}\n", toml_floats(b.velocity),
-                       toml_float(b.temperature), toml_string(b.role));
+    out += fmt::format("velocity = {}\n", toml_floats(b.velocity));
+    if (b.role == "free") out += fmt::format("temperature = {}\n", toml_float(b.temperature));
+    out += fmt::format("role = {}\n", toml_string(b.role));
     if (b.role == "tool") {
       out += fmt::format("start = {}\n", toml_float(b.start));
       if (b.stop) out += fmt::format("stop = {}\n", toml_float(*b.stop));
