@@ -284,7 +284,7 @@ void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>
                       p.x[wall.axis][i], spec.side, spec.side == "lo" ? "above" : "below", axis,
                       wall.position),
           spec.origin.of("position"),
-          "move the wall, or use side = \"both\" (or the other side)");
+          "move the wall, or give it side = \"both\"");
     const double limit = sim.min_start_distance * wall.sigma;
     if (wall.kind != WallKind::kReflecting && !sim.allow_close_start && std::abs(d) < limit)
       throw InputError(
