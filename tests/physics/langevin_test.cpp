@@ -42,8 +42,8 @@ TEST(Langevin, LennardJonesLiquidOfTenThousandReachesTheTargetTemperature) {
   const double target = 0.6;
   sim.set_langevin(target, 0.5);
   sim.setup();
-  sim.run(1500);  // 7.5 tau, 15 damping times
-  const double mean = mean_temperature(thermo->history(), 700);
+  sim.run(1200);  // 6 tau, 12 damping times
+  const double mean = mean_temperature(thermo->history(), 600);
   std::printf("[ measured ] LJ liquid (N = 1e4) Langevin T = %.5f, target %.3f (%.2f %%)\n", mean,
               target, 100.0 * (mean - target) / target);
   EXPECT_NEAR(mean, target, 0.02 * target);

@@ -126,8 +126,8 @@ TEST(Walls, FixedReflectingWallKeepsEverySpeedExactly) {
   EXPECT_NEAR(p.x[1][0], 1.0 + (3.0 * 4.0 - 7.0), 1e-9) << "mirrored about y = 1";
 }
 
-// A 2D slab on a fixed 10/4 floor under a 10/4 piston that moves down 3.5 sigma, into its top rows. (A
-// floor of the box itself would not do: its mirror moves particles by O(dt) and spoils the
+// A 2D slab on a fixed 10/4 floor under a 10/4 piston that moves down 3.5 sigma, into its top rows.
+// (A floor of the box itself would not do: its mirror moves particles by O(dt) and spoils the
 // O(dt^2) books.)
 std::string piston(double dt) {
   return fmt::format(R"(

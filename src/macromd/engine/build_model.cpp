@@ -273,18 +273,16 @@ void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     if (system.groups[p.group[i]].motion != Motion::kFree || !wall.acts_on(p.species[i])) continue;
     const double d = p.x[wall.axis][i] - wall.position;
-    const bool wrong = (wall.side == WallSide::kLo && d < 0.0) ||
-                       (wall.side == WallSide::kHi && d > 0.0);
+    const bool wrong =
+        (wall.side == WallSide::kLo && d < 0.0) || (wall.side == WallSide::kHi && d > 0.0);
     const std::string axis = kAxisName[wall.axis];
     if (wrong)
       throw InputError(
           fmt::format("wall '{}': particle {} of body '{}' starts at {} = {}, on the side of the "
                       "wall it does not act on (side = \"{}\" acts on particles {} {} = {})",
-                      wall.name, p.id[i], system.groups[p.group[i]].name, axis,
-                      p.x[wall.axis][i], spec.side, spec.side == "lo" ? "above" : "below", axis,
-                      wall.position),
-          spec.origin.of("position"),
-          "move the wall, or give it side = \"both\"");
+                      wall.name, p.id[i], system.groups[p.group[i]].name, axis, p.x[wall.axis][i],
+                      spec.side, spec.side == "lo" ? "above" : "below", axis, wall.position),
+          spec.origin.of("position"), "move the wall, or give it side = \"both\"");
     const double limit = sim.min_start_distance * wall.sigma;
     if (wall.kind != WallKind::kReflecting && !sim.allow_close_start && std::abs(d) < limit)
       throw InputError(
@@ -311,13 +309,12 @@ Explosion<D> make_explosion(const ExplosionSection& e, int index, const System<D
   const std::size_t members = explosion_members(system, blast).size();
   const std::size_t needed = blast.mode == ExplosionMode::kThermal ? 2 : 1;
   if (members < needed)
-    throw InputError(fmt::format("explosion '{}': its region holds {} free particle{} at the "
-                                 "start{}",
-                                 e.name, members, members == 1 ? "" : "s",
-                                 members == 0 ? ", so there is nothing to push"
-                                              : "; a thermal blast needs two"),
-                     e.region.origin.table,
-                     "move or enlarge the region so that it covers part of a free body");
+    throw InputError(
+        fmt::format("explosion '{}': its region holds {} free particle{} at the "
+                    "start{}",
+                    e.name, members, members == 1 ? "" : "s",
+                    members == 0 ? ", so there is nothing to push" : "; a thermal blast needs two"),
+        e.region.origin.table, "move or enlarge the region so that it covers part of a free body");
   return blast;
 }
 

@@ -2,10 +2,11 @@
 // Builds what the engine runs from a scenario: the box, the pair table, one group per body
 // (with its motion rule) and the particles of every body (filled shapes or imported files),
 // with the bonds of bodies that have them, then the force terms (pairs, bonds, gravity, drag)
-// and engine settings; analytic walls (into the system, and their force term) and explosions. Every check that needs particles is made here
+// and engine settings. Every check that needs particles is made here
 // and reported at the scenario position of the key at fault: a body outside the box, bodies
 // that overlap, a body with no particles, a cutoff too long for the box, a timestep that would
 // move a particle too far in the first step.
+// Also analytic walls (into the system, with their force term) and explosions (into the model).
 #include <cstdint>
 #include <string>
 #include <vector>

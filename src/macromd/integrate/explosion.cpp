@@ -21,8 +21,8 @@ std::vector<std::size_t> explosion_members(const System<D>& system, const Explos
 }
 
 template <int D>
-std::size_t explode(System<D>& system, const Explosion<D>& blast,
-                    const NoDeduce<Columns<D>>& whole, std::uint64_t seed) {
+std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce<Columns<D>>& whole,
+                    std::uint64_t seed) {
   auto& p = system.particles;
   const std::vector<std::size_t> members = explosion_members(system, blast);
   std::vector<Vec<D>> w(members.size());
@@ -61,7 +61,8 @@ std::size_t explode(System<D>& system, const Explosion<D>& blast,
         "explosion '{}' at step {}: {} free particle(s) in its region, which cannot take its "
         "energy{}",
         blast.name, system.step, members.size(),
-        blast.mode == ExplosionMode::kThermal ? " with zero net momentum" : " (all at the centre)"));
+        blast.mode == ExplosionMode::kThermal ? " with zero net momentum"
+                                              : " (all at the centre)"));
   const double scale = 2.0 * blast.energy / (b + std::sqrt(b * b + 2.0 * a * blast.energy));
   for (std::size_t k = 0; k < members.size(); ++k)
     for (int d = 0; d < D; ++d) p.v[d][members[k]] += scale * w[k][d];

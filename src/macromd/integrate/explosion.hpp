@@ -42,13 +42,13 @@ struct Explosion {
 // Free particles inside the region, in index order.
 template <int D>
 [[nodiscard]] std::vector<std::size_t> explosion_members(const System<D>& system,
-                                                          const Explosion<D>& blast);
+                                                         const Explosion<D>& blast);
 
 // Applies the blast to the system's half-step velocities, given the whole-step velocities
 // `whole` of the owned particles. Returns how many particles it moved; throws RunError when the
 // region holds no particle that can take the energy.
 template <int D>
-std::size_t explode(System<D>& system, const Explosion<D>& blast,
-                    const NoDeduce<Columns<D>>& whole, std::uint64_t seed);
+std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce<Columns<D>>& whole,
+                    std::uint64_t seed);
 
 }  // namespace macromd

@@ -24,7 +24,8 @@ void add_langevin_forces(System<D>& system, double temperature, double damping, 
   for (std::size_t i = 0; i < n; ++i) {
     if (system.groups[p.group[i]].motion != Motion::kFree) continue;
     const int s = p.species[i];
-    const auto xi = random.normal(static_cast<std::uint64_t>(p.id[i]), step, RandomPurpose::kLangevin);
+    const auto xi =
+        random.normal(static_cast<std::uint64_t>(p.id[i]), step, RandomPurpose::kLangevin);
     for (int d = 0; d < D; ++d) p.f[d][i] += -friction[s] * p.v[d][i] + kick[s] * xi[d];
   }
 }

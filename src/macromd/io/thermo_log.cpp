@@ -54,7 +54,8 @@ std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
     for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", a.force[d]);
     if (a.kinematic) r += fmt::format(",{:.15g},{:.15g},{:.15g}", a.work, a.travel, a.penetration);
   }
-  for (const Wall& w : t.walls) r += fmt::format(",{:.15g},{:.15g},{:.15g}", w.force, w.work, w.position);
+  for (const Wall& w : t.walls)
+    r += fmt::format(",{:.15g},{:.15g},{:.15g}", w.force, w.work, w.position);
   return r;
 }
 

@@ -73,9 +73,8 @@ Kind kind_of(const std::string& key) {
 // element that is not there.
 bool is_table_array_path(const std::string& path) {
   static const std::vector<std::string> paths = {
-      "stage",   "species", "pair",      "body",
-      "gravity", "drag",    "wall",      "explosion",
-      "output.trajectory", "output.image", "output.field"};
+      "stage",     "species",           "pair",         "body",        "gravity", "drag", "wall",
+      "explosion", "output.trajectory", "output.image", "output.field"};
   return std::find(paths.begin(), paths.end(), path) != paths.end();
 }
 

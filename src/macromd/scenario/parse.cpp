@@ -28,7 +28,7 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage", "box",  "species", "pair",      "body",
+const Names kSections = {"simulation", "stage", "box",  "species",   "pair",  "body",
                          "gravity",    "drag",  "wall", "explosion", "output"};
 const Names kSimulationKeys = {"name",
                                "dimension",
@@ -50,8 +50,8 @@ const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",
 const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj"};
 const Names kGravityKeys = {"g", "species", "bodies"};
 const Names kDragKeys = {"gamma", "species", "bodies"};
-const Names kWallKeys = {"name",    "axis",   "position", "side",  "kind", "epsilon",
-                         "sigma",   "cutoff", "velocity", "start", "stop", "species"};
+const Names kWallKeys = {"name",  "axis",   "position", "side",  "kind", "epsilon",
+                         "sigma", "cutoff", "velocity", "start", "stop", "species"};
 const Names kWallKinds = {"lj93", "lj104", "reflecting"};
 const Names kWallSides = {"lo", "hi", "both"};
 const Names kAxes = {"x", "y", "z"};
@@ -386,7 +386,8 @@ class Validator {
         const TableReader t = r.sub("thermostat");
         t.allow_only(kThermostatKeys);
         t.require("temperature");
-        s.thermostat_type = t.choice("type", kThermostatTypes, "thermostat type").value_or("rescale");
+        s.thermostat_type =
+            t.choice("type", kThermostatTypes, "thermostat type").value_or("rescale");
         s.thermostat_temperature = non_negative(t, "temperature", 0.0);
         if (s.thermostat_type == "langevin") {
           if (t.has("every"))
@@ -735,7 +736,8 @@ class Validator {
       w.velocity = r.number("velocity").value_or(0.0);
       w.start = non_negative(r, "start", w.start);
       if (const auto stop = r.number("stop")) {
-        r.check(*stop > w.start, "stop", fmt::format("must be > start ({}), got {}", w.start, *stop));
+        r.check(*stop > w.start, "stop",
+                fmt::format("must be > start ({}), got {}", w.start, *stop));
         w.stop = stop;
       }
       w.species = name_list(r, "species", species_names(), "species", {});
@@ -752,9 +754,11 @@ class Validator {
       ExplosionSection e;
       e.name = read_name(r, "explosion", fmt::format("explosion{}", i + 1), kExplosionKeys, seen);
       e.time = non_negative(r, "time", e.time);
-      r.require("region", "for example region = { type = \"disc\", center = [20, 20], radius = 5 }");
+      r.require("region",
+                "for example region = { type = \"disc\", center = [20, 20], radius = 5 }");
       e.region = read_shape(r.sub("region"));
-      const bool round = e.region.type == "disc" || e.region.type == "sphere" || e.region.type == "ring";
+      const bool round =
+          e.region.type == "disc" || e.region.type == "sphere" || e.region.type == "ring";
       e.mode = r.choice("mode", kExplosionModes, "explosion mode").value_or(e.mode);
       if (r.has("center") && e.mode == "thermal") {
         r.fail_key("center", "a thermal explosion has no center: it heats the region evenly");

@@ -170,9 +170,10 @@ std::string to_resolved_toml(const Scenario& s) {
   }
 
   for (const auto& w : s.walls) {
-    out += fmt::format("\n[[wall]]\nname = {}\naxis = \"{}\"\nposition = {}\nside = {}\nkind = {}\n",
-                       toml_string(w.name), "xyz"[w.axis], toml_float(w.position),
-                       toml_string(w.side), toml_string(w.kind));
+    out +=
+        fmt::format("\n[[wall]]\nname = {}\naxis = \"{}\"\nposition = {}\nside = {}\nkind = {}\n",
+                    toml_string(w.name), "xyz"[w.axis], toml_float(w.position), toml_string(w.side),
+                    toml_string(w.kind));
     if (w.kind != "reflecting") {
       out += fmt::format("epsilon = {}\nsigma = {}\n", toml_float(w.epsilon), toml_float(w.sigma));
       if (w.cutoff) out += fmt::format("cutoff = {}\n", toml_float(*w.cutoff));
