@@ -14,6 +14,7 @@
 #include "macromd/force/lennard_jones.hpp"
 #include "macromd/force/pair_force.hpp"
 #include "macromd/force/wall_force.hpp"
+#include "macromd/integrate/explosion.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/scene/bonds.hpp"
@@ -297,7 +298,8 @@ void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>
 // The explosion of a scenario table, refused when its region holds no free particle at the
 // start (a blast that would find nothing to push is a mistake in the file).
 template <int D>
-Explosion<D> make_explosion(const ExplosionSection& e, int index, const System<D>& system) {
+Explosion<D> make_explosion(const ExplosionSection& e, int index, const System<D>& system,
+                            const SimulationSection& sim) {
   Explosion<D> blast;
   blast.name = e.name;
   blast.time = e.time;
@@ -315,6 +317,24 @@ Explosion<D> make_explosion(const ExplosionSection& e, int index, const System<D
                     e.name, members, members == 1 ? "" : "s",
                     members == 0 ? ", so there is nothing to push" : "; a thermal blast needs two"),
         e.region.origin.table, "move or enlarge the region so that it covers part of a free body");
+  // The blast tried on a copy of the starting state: a speed that crosses more than half the
+  // neighbour skin in one step would stop the run as unstable the moment it goes off.
+  System<D> trial = system;
+  const auto start_velocities = trial.particles.v;
+  explode(trial, blast, start_velocities, sim.seed);
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < trial.particles.n_local(); ++i)
+    fastest = std::max(fastest, norm(trial.particles.velocity(i)));
+  const double limit = 0.5 * sim.skin;
+  if (fastest * sim.timestep > limit)
+    throw InputError(
+        fmt::format("explosion '{}': energy {} gives particles speeds up to {:.4g}, which move "
+                    "{:.4g} in one step of {}, more than half the neighbour skin ({}): the run "
+                    "would stop as unstable",
+                    e.name, e.energy, fastest, fastest * sim.timestep, sim.timestep, limit),
+        e.origin.of("energy"),
+        fmt::format("use a timestep below {:.3g}, a larger skin, or less energy",
+                    limit / fastest));
   return blast;
 }
 
@@ -438,7 +458,8 @@ Model<D> build_model(const Scenario& scenario) {
   if (lj_walls) model.forces.add(std::make_unique<WallForce<D>>());
   for (std::size_t e = 0; e < scenario.explosions.size(); ++e)
     model.explosions.push_back(
-        make_explosion<D>(scenario.explosions[e], static_cast<int>(e), system));
+        make_explosion<D>(scenario.explosions[e], static_cast<int>(e), system,
+                          scenario.simulation));
   model.settings.seed = scenario.simulation.seed;
   model.settings.dt = scenario.simulation.timestep;
   model.settings.skin = scenario.simulation.skin;
