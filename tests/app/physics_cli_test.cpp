@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -22,9 +23,9 @@ struct Result {
   std::string output;
 };
 
-Result run_binary(const std::string& arguments) {
+Result run_binary(const std::string& arguments, int threads = 1) {
   const std::string command =
-      std::string("OMP_NUM_THREADS=1 ") + MACROMD_BINARY + " " + arguments + " 2>&1";
+      fmt::format("OMP_NUM_THREADS={} {} {} 2>&1", threads, MACROMD_BINARY, arguments);
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -117,6 +118,33 @@ TEST(PhysicsCli, RunWritesWallAndBondColumnsAndTheBlastShows) {
   text << resolved.rdbuf();
   EXPECT_NE(text.str().find("[[wall]]"), std::string::npos);
   EXPECT_NE(text.str().find("[[explosion]]"), std::string::npos);
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Walls (serial sums), a Langevin stage (counter-based noise) and a thermal blast (likewise):
+// the same thermo.csv, byte for byte, on 1 and 2 threads.
+TEST(PhysicsCli, WallsLangevinAndThermalBlastGiveTheSameRunOnOneAndTwoThreads) {
+  const testing::TempDir dir("macromd_physics_cli");
+  std::string scenario = kScenario;
+  scenario +=
+      "[[explosion]]\nname = \"heat\"\ntime = 0.6\nmode = \"thermal\"\nenergy = 20.0\n"
+      "region = { type = \"rectangle\", lo = [0, 2], hi = [10, 8] }\n";
+  std::ofstream(dir.file("walls.toml")) << scenario;
+  for (const int threads : {1, 2}) {
+    const Result r = run_binary(fmt::format("run --quiet {} --out {}", dir.file("walls.toml"),
+                                            dir.file("run" + std::to_string(threads))),
+                                threads);
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  const std::string one = read_text(dir.path() / "run1" / "thermo.csv");
+  EXPECT_GT(one.size(), 1000u);
+  EXPECT_EQ(one, read_text(dir.path() / "run2" / "thermo.csv"));
 }
 
 }  // namespace
