@@ -31,6 +31,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
+  for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
   prepare_from_scenario(sim,
                         scenario);  // the last input checks: nothing is written before they pass
 
@@ -98,6 +99,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
       sim.set_tools_move(stage.tools_move);
       sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every,
                          thermostat_groups(sim.system(), stage));
+      sim.set_langevin(stage.thermostat_temperature,
+                       stage.thermostat_type == "langevin" ? stage.thermostat_damping : 0.0);
       sim.run(stage.steps);
     }
     sim.finish();

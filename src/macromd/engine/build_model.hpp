@@ -6,6 +6,7 @@
 // and reported at the scenario position of the key at fault: a body outside the box, bodies
 // that overlap, a body with no particles, a cutoff too long for the box, a timestep that would
 // move a particle too far in the first step.
+// Also analytic walls (into the system, with their force term) and explosions (into the model).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@ struct Model {
   ForceField<D> forces;
   EngineSettings settings;
   std::vector<BodyReport> bodies;
+  std::vector<Explosion<D>> explosions;  // hand to Simulation::add_explosion
 };
 
 template <int D>
