@@ -106,28 +106,14 @@ XyzFrame to_xyz_frame(const TrajectoryFrame<D>& frame) {
 }
 
 template <int D>
-ExtxyzTrajectory<D>::ExtxyzTrajectory(std::int64_t interval, std::string path,
-                                      const std::vector<TrajectoryQuantity>& columns)
-    : Observer<D>(interval),
-      quantities_(
-          with_required({TrajectoryQuantity::kSpecies, TrajectoryQuantity::kPosition}, columns)),
-      needs_state_(macromd::needs_state(quantities_)),
-      file_(std::move(path)) {}
-
-template <int D>
-void ExtxyzTrajectory<D>::observe(const System<D>& system, const StepInfo<D>& info) {
-  const XyzFrame frame = to_xyz_frame(gather_frame(system, info, quantities_));
-  file_.append_with([&](std::FILE* out) { write_extxyz_frame(out, frame); });
-}
-
-template <int D>
-void ExtxyzTrajectory<D>::finish(const System<D>&) {
-  file_.complete();
+void ExtxyzFormat::append(PartFile& file, const TrajectoryFrame<D>& frame) {
+  const XyzFrame xyz = to_xyz_frame(frame);
+  file.append_with([&](std::FILE* out) { write_extxyz_frame(out, xyz); });
 }
 
 template XyzFrame to_xyz_frame(const TrajectoryFrame<2>&);
 template XyzFrame to_xyz_frame(const TrajectoryFrame<3>&);
-template class ExtxyzTrajectory<2>;
-template class ExtxyzTrajectory<3>;
+template void ExtxyzFormat::append(PartFile&, const TrajectoryFrame<2>&);
+template void ExtxyzFormat::append(PartFile&, const TrajectoryFrame<3>&);
 
 }  // namespace macromd

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "macromd/engine/observer.hpp"
+#include "macromd/io/appended_trajectory.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/part_file.hpp"
 #include "macromd/io/trajectory_columns.hpp"
@@ -42,23 +42,16 @@ namespace macromd {
 template <int D>
 [[nodiscard]] XyzFrame to_xyz_frame(const TrajectoryFrame<D>& frame);
 
-template <int D>
-class ExtxyzTrajectory final : public Observer<D> {
- public:
-  // Creates `path.part` at once (throws RunError if it cannot), renamed to `path` by finish().
-  ExtxyzTrajectory(std::int64_t interval, std::string path,
-                   const std::vector<TrajectoryQuantity>& columns);
-
-  [[nodiscard]] bool needs_state() const override { return needs_state_; }
-  void observe(const System<D>& system, const StepInfo<D>& info) override;
-  void finish(const System<D>& system) override;
-
-  [[nodiscard]] const std::string& path() const { return file_.path(); }
-
- private:
-  std::vector<TrajectoryQuantity> quantities_;
-  bool needs_state_;
-  PartFile file_;
+// The extended XYZ frame format of AppendedTrajectory (io/appended_trajectory.hpp).
+struct ExtxyzFormat {
+  [[nodiscard]] static std::vector<TrajectoryQuantity> required() {
+    return {TrajectoryQuantity::kSpecies, TrajectoryQuantity::kPosition};
+  }
+  template <int D>
+  static void append(PartFile& file, const TrajectoryFrame<D>& frame);
 };
+
+template <int D>
+using ExtxyzTrajectory = AppendedTrajectory<D, ExtxyzFormat>;
 
 }  // namespace macromd

@@ -97,29 +97,7 @@ std::string format_lammps_dump_frame(const TrajectoryFrame<D>& frame) {
   return fmt::to_string(out);
 }
 
-template <int D>
-LammpsDumpTrajectory<D>::LammpsDumpTrajectory(std::int64_t interval, std::string path,
-                                              const std::vector<TrajectoryQuantity>& columns)
-    : Observer<D>(interval),
-      quantities_(with_required(
-          {TrajectoryQuantity::kId, TrajectoryQuantity::kSpecies, TrajectoryQuantity::kPosition},
-          columns)),
-      needs_state_(macromd::needs_state(quantities_)),
-      file_(std::move(path)) {}
-
-template <int D>
-void LammpsDumpTrajectory<D>::observe(const System<D>& system, const StepInfo<D>& info) {
-  file_.append(format_lammps_dump_frame(gather_frame(system, info, quantities_)));
-}
-
-template <int D>
-void LammpsDumpTrajectory<D>::finish(const System<D>&) {
-  file_.complete();
-}
-
 template std::string format_lammps_dump_frame(const TrajectoryFrame<2>&);
 template std::string format_lammps_dump_frame(const TrajectoryFrame<3>&);
-template class LammpsDumpTrajectory<2>;
-template class LammpsDumpTrajectory<3>;
 
 }  // namespace macromd
