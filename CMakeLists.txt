@@ -21,6 +21,8 @@ find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# H5MD trajectories (io/h5md_file.cpp is the only user of the HDF5 C API).
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MACROMD_NATIVE)
@@ -46,6 +48,7 @@ list(FILTER MACROMD_SOURCES EXCLUDE REGEX "src/macromd/app/main\\.cpp$")
 add_library(macromd STATIC ${MACROMD_SOURCES})
 target_include_directories(macromd PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(macromd PUBLIC OpenMP::OpenMP_CXX fmt::fmt PkgConfig::CAIRO)
+target_link_libraries(macromd PRIVATE PkgConfig::HDF5)
 
 add_executable(macromd_cli src/macromd/app/main.cpp)
 set_target_properties(macromd_cli PROPERTIES OUTPUT_NAME macromd)

@@ -230,12 +230,23 @@ TEST_F(Cli, ImageOutputsOfTheScenarioAreRendered) {
 
 TEST_F(Cli, UnavailableOutputsAreRefusedBeforeAnythingIsWritten) {
   const fs::path out = dir_ / "never";
-  for (const char* set : {"'output.trajectory=[{format=\"h5md\", every=10}]'",
-                          "'output.trajectory=[{every=10, columns=[\"coordination\"]}]'"}) {
+  const struct {
+    const char* set;
+    const char* message;
+  } cases[] = {
+      {"'output.trajectory=[{format=\"lammps-data\", every=10, columns=[\"force\"]}]'",
+       "a lammps-data trajectory cannot hold column 'force'"},
+      {"'output.trajectory=[{format=\"h5md\", every=10, compression=12}]'",
+       "trajectory compression: expected an integer 0 ... 9, got 12"},
+      {"'output.trajectory=[{format=\"vtu\", every=10, final=true}]'",
+       "trajectory format 'vtu' has no option 'final'"},
+      {"'output.trajectory=[{every=10, columns=[\"coordination\"]}]'", "not available yet"},
+  };
+  for (const auto& [set, message] : cases) {
     const Result r =
         macromd("run " + scenario_ + " --out " + out.string() + " --set " + std::string(set));
     EXPECT_EQ(r.status, 2) << set << "\n" << r.output;
-    EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
   }
 }

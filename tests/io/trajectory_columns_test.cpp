@@ -9,6 +9,8 @@
 #include "io/trajectory_test_support.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/extxyz_trajectory.hpp"
+#include "macromd/io/h5md_trajectory.hpp"
+#include "macromd/io/lammps_data_trajectory.hpp"
 #include "macromd/io/lammps_dump.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/io/vtu_writer.hpp"
@@ -179,6 +181,16 @@ TEST(TrajectoryFactory, MakesTheWriterOfEachFormatWithItsDefaultFile) {
   EXPECT_EQ(v->pvd_path(), dir.file("trajectory.pvd"));
   EXPECT_TRUE(fs::is_directory(dir.file("trajectory")));
 
+  const auto h5md = make_trajectory_writer<3>(spec("h5md"), dir.str());
+  const auto* h = dynamic_cast<const H5mdTrajectory<3>*>(h5md.get());
+  ASSERT_NE(h, nullptr);
+  EXPECT_EQ(h->path(), dir.file("trajectory.h5"));
+  EXPECT_TRUE(fs::exists(dir.file("trajectory.h5.part")));
+
+  const auto data = make_trajectory_writer<2>(spec("lammps-data"), dir.str());
+  EXPECT_NE(dynamic_cast<const LammpsDataTrajectory<2>*>(data.get()), nullptr);
+  EXPECT_TRUE(fs::is_directory(dir.file("lammps")));
+
   EXPECT_FALSE(extxyz->needs_state());  // id, species, position: no tally needed
   EXPECT_TRUE(make_trajectory_writer<2>(spec("vtu", {"velocity"}), dir.str())->needs_state());
 }
@@ -199,16 +211,15 @@ TEST(TrajectoryFactory, FileOptionNamesTheFileAndItsSubfoldersAreCreated) {
   EXPECT_TRUE(fs::exists(dir.file("deep/er/traj.xyz.part")));
 }
 
-TEST(TrajectoryFactory, H5mdIsNotAvailableYetAtTheFormatKey) {
+TEST(TrajectoryFactory, UnknownFormatIsRefusedAtTheFormatKey) {
   TempDir dir;
   try {
-    (void)make_trajectory_writer<3>(spec("h5md"), dir.str());
+    (void)make_trajectory_writer<3>(spec("xyz"), dir.str());
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "trajectory format 'h5md' is not available yet");
+    EXPECT_STREQ(e.what(), "'xyz' is not a trajectory format");
     expect_at(e, 31, 10);
   }
-  EXPECT_THROW((void)make_trajectory_writer<2>(spec("xyz"), dir.str()), InputError);
   EXPECT_TRUE(fs::is_empty(dir.str())) << "a refused spec must not create files";
 }
 

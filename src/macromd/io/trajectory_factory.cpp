@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "macromd/core/error.hpp"
 #include "macromd/io/extxyz_trajectory.hpp"
+#include "macromd/io/h5md_trajectory.hpp"
+#include "macromd/io/lammps_data_trajectory.hpp"
 #include "macromd/io/lammps_dump.hpp"
 #include "macromd/io/trajectory_columns.hpp"
 #include "macromd/io/vtu_writer.hpp"
@@ -21,22 +24,67 @@ namespace fs = std::filesystem;
 struct Format {
   std::string_view name;
   std::string_view default_file;
+  std::string_view option;  // the format's own option besides `file`, or empty
 };
 
 constexpr Format kFormats[] = {
-    {"extxyz", "trajectory.extxyz"},
-    {"lammps-dump", "trajectory.dump"},
-    {"vtu", "trajectory.pvd"},
+    {"extxyz", "trajectory.extxyz", ""}, {"lammps-dump", "trajectory.dump", ""},
+    {"vtu", "trajectory.pvd", ""},       {"h5md", "trajectory.h5", "compression"},
+    {"lammps-data", "lammps", "final"},
 };
 
 [[nodiscard]] const Format& find_format(const OutputSpec& spec) {
   for (const Format& f : kFormats)
     if (f.name == spec.format) return f;
-  if (spec.format == "h5md")
-    throw InputError("trajectory format 'h5md' is not available yet", spec.origin.of("format"),
-                     "use extxyz, lammps-dump or vtu");
   throw InputError(fmt::format("'{}' is not a trajectory format", spec.format),
-                   spec.origin.of("format"), "use extxyz, lammps-dump or vtu");
+                   spec.origin.of("format"), "use extxyz, lammps-dump, vtu, h5md or lammps-data");
+}
+
+// The value of option `key` (TOML text) parsed as TOML, or nullopt when it is not of type T.
+template <class T>
+[[nodiscard]] std::optional<T> option_value(const OutputSpec& spec, const std::string& key) {
+  try {
+    const toml::table t = toml::parse("value = " + spec.options.at(key));
+    if (const auto v = t["value"].value_exact<T>()) return *v;
+  } catch (const toml::parse_error&) {
+  }
+  return std::nullopt;
+}
+
+// h5md: compression = 0 ... 9 (deflate level; 0, the default, is none).
+[[nodiscard]] int h5md_compression(const OutputSpec& spec) {
+  if (!spec.options.contains("compression")) return 0;
+  const auto level = option_value<std::int64_t>(spec, "compression");
+  if (!level || *level < 0 || *level > 9)
+    throw InputError(fmt::format("trajectory compression: expected an integer 0 ... 9, got {}",
+                                 spec.options.at("compression")),
+                     spec.origin.of("compression"),
+                     "compression = 1 (gzip level 1, with shuffle); 0 writes uncompressed");
+  return static_cast<int>(*level);
+}
+
+// lammps-data: final = true writes one final.data, rewritten at each frame.
+[[nodiscard]] bool lammps_data_final(const OutputSpec& spec) {
+  if (!spec.options.contains("final")) return false;
+  const auto final_only = option_value<bool>(spec, "final");
+  if (!final_only)
+    throw InputError(
+        fmt::format("trajectory final: expected true or false, got {}", spec.options.at("final")),
+        spec.origin.of("final"), "final = true writes only final.data, the last frame");
+  return *final_only;
+}
+
+// A data file holds ids, types, positions and velocities, nothing else.
+void check_lammps_data_columns(const OutputSpec& spec,
+                               const std::vector<TrajectoryQuantity>& columns) {
+  for (const TrajectoryQuantity q : columns)
+    if (q != TrajectoryQuantity::kId && q != TrajectoryQuantity::kSpecies &&
+        q != TrajectoryQuantity::kPosition && q != TrajectoryQuantity::kVelocity)
+      throw InputError(
+          fmt::format("a lammps-data trajectory cannot hold column '{}'", column_name(q)),
+          spec.origin.of("columns"),
+          "LAMMPS data files hold id, species, position and velocity; write the others with "
+          "another format");
 }
 
 // A TOML string value given as TOML text ("\"run.extxyz\"").
@@ -57,9 +105,17 @@ constexpr Format kFormats[] = {
 std::string trajectory_file(const OutputSpec& spec) {
   const Format& format = find_format(spec);
   for (const auto& [key, value] : spec.options)
-    if (key != "file")
+    if (key != "file" && key != format.option)
       throw InputError(fmt::format("trajectory format '{}' has no option '{}'", spec.format, key),
-                       spec.origin.of(key), "the only trajectory option is file = \"name\"");
+                       spec.origin.of(key),
+                       format.option.empty()
+                           ? std::string("its only option is file = \"name\"")
+                           : fmt::format("its options are file and {}", format.option));
+  if (spec.format == "h5md") (void)h5md_compression(spec);
+  if (spec.format == "lammps-data") {
+    (void)lammps_data_final(spec);
+    check_lammps_data_columns(spec, parse_trajectory_columns(spec.columns, spec.origin));
+  }
   if (!spec.options.contains("file")) return std::string(format.default_file);
   const std::string file = option_string(spec, "file");
   const fs::path path(file);
@@ -97,6 +153,12 @@ std::unique_ptr<Observer<D>> make_trajectory_writer(const OutputSpec& spec,
     return std::make_unique<ExtxyzTrajectory<D>>(spec.every, path.string(), columns);
   if (spec.format == "lammps-dump")
     return std::make_unique<LammpsDumpTrajectory<D>>(spec.every, path.string(), columns);
+  if (spec.format == "h5md")
+    return std::make_unique<H5mdTrajectory<D>>(spec.every, path.string(), columns,
+                                               h5md_compression(spec));
+  if (spec.format == "lammps-data")
+    return std::make_unique<LammpsDataTrajectory<D>>(spec.every, path.string(),
+                                                     lammps_data_final(spec), columns);
   fs::path frames = path;
   frames.replace_extension();
   return std::make_unique<VtuTrajectory<D>>(spec.every, path.string(), frames.string(),

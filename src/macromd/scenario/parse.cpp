@@ -59,8 +59,11 @@ const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance
 const Names kImportFormats = {"lammps-data", "extxyz"};
 const Names kImportKeys = {"format", "file", "species_map", "velocities"};
 const Names kOutputKeys = {"thermo", "trajectory", "image", "field"};
-const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md"};
+const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md", "lammps-data"};
 const Names kTrajectoryKeys = {"format", "every", "columns"};
+// Trajectory keys that the writer checks itself (io/trajectory_factory.hpp): passed on as TOML
+// text.
+const Names kTrajectoryOptionKeys = {"file", "compression", "final"};
 const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
                                   "velocity", "force",   "kinetic_energy", "potential_energy",
                                   "speed",    "virial",  "coordination"};
@@ -689,9 +692,17 @@ class Validator {
     r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
             "0 logs only the first and last step");
     for (const auto& t : r.tables("trajectory")) {
-      OutputSpec spec = read_output_spec(t, kTrajectoryKeys, kTrajectoryFormats, "trajectory");
+      Names keys = kTrajectoryKeys;
+      keys.insert(keys.end(), kTrajectoryOptionKeys.begin(), kTrajectoryOptionKeys.end());
+      OutputSpec spec = read_output_spec(t, keys, kTrajectoryFormats, "trajectory");
       spec.columns =
           name_list(t, "columns", kTrajectoryColumns, "column", kDefaultTrajectoryColumns);
+      for (const std::string& key : kTrajectoryOptionKeys)
+        if (const auto* node = t.find(key)) {
+          std::ostringstream text;
+          node->visit([&text](const auto& value) { text << value; });
+          spec.options[key] = text.str();
+        }
       spec.origin = t.origin();
       out.trajectories.push_back(std::move(spec));
     }
