@@ -3,19 +3,18 @@
 // (setrlimit(RLIMIT_FSIZE) in a forked child). Each gives a RunError naming the file, and no file
 // is ever left under its final name half-written.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <csignal>
 #include <functional>
 
 #include "io/trajectory_test_support.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/extxyz_trajectory.hpp"
+#include "macromd/io/h5md_trajectory.hpp"
+#include "macromd/io/lammps_data_trajectory.hpp"
 #include "macromd/io/lammps_dump.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/io/vtu_writer.hpp"
+#include "support/file_size_limit.hpp"
 
 namespace macromd {
 namespace {
@@ -71,7 +70,7 @@ TEST(TrajectoryFailure, UnwritableRunDirectoryGivesRunError) {
   // stops everyone.
   { std::ofstream(dir.file("not_a_folder")) << "x"; }
   const std::string run_dir = dir.file("not_a_folder/run");
-  for (const std::string format : {"extxyz", "lammps-dump", "vtu"}) {
+  for (const std::string format : {"extxyz", "lammps-dump", "vtu", "h5md", "lammps-data"}) {
     SCOPED_TRACE(format);
     expect_run_error_naming([&] { (void)make_trajectory_writer<2>(spec(format), run_dir); },
                             "not_a_folder");
@@ -88,6 +87,11 @@ TEST(TrajectoryFailure, UnwritableRunDirectoryGivesRunError) {
                          kColumns);
       },
       "not_a_folder/t");
+  expect_run_error_naming([&] { H5mdTrajectory<2>(1, dir.file("not_a_folder/t.h5"), kColumns, 0); },
+                          "t.h5.part");
+  expect_run_error_naming(
+      [&] { LammpsDataTrajectory<2>(1, dir.file("not_a_folder/data"), false, kColumns); },
+      "not_a_folder/data");
   // The file to create is taken by a folder.
   fs::create_directories(dir.file("taken/trajectory.dump.part"));
   expect_run_error_naming(
@@ -134,51 +138,8 @@ TEST(TrajectoryFailure, FullDiskGivesRunErrorAndNoFileUnderItsFinalName) {
   EXPECT_TRUE(vtu.frames().empty());
 }
 
-// Runs `body` in a child process whose files may not grow past `limit` bytes (writes beyond it
-// fail with EFBIG instead of raising SIGXFSZ). The child reports the RunError message it caught.
-struct ChildResult {
-  int status = -1;  // 0: RunError caught; 1: none thrown; 2: another exception
-  std::string message;
-};
-
-[[nodiscard]] ChildResult in_child_with_file_limit(rlim_t limit,
-                                                   const std::function<void()>& body) {
-  int fds[2];
-  if (pipe(fds) != 0) return {};
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
-    std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit r{limit, limit};
-    setrlimit(RLIMIT_FSIZE, &r);
-    int code = 1;
-    std::string message;
-    try {
-      body();
-    } catch (const RunError& e) {
-      code = 0;
-      message = e.what();
-    } catch (const std::exception& e) {
-      code = 2;
-      message = e.what();
-    }
-    (void)!write(fds[1], message.data(), message.size());
-    close(fds[1]);
-    _exit(code);
-  }
-  close(fds[1]);
-  ChildResult result;
-  char buffer[1024];
-  ssize_t got = 0;
-  while ((got = read(fds[0], buffer, sizeof buffer)) > 0)
-    result.message.append(buffer, static_cast<std::size_t>(got));
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testing::ChildResult;
+using testing::in_child_with_file_limit;
 
 // Three frames into a file limited to one and a half: the second stops half-way.
 template <class Writer>
@@ -243,6 +204,60 @@ TEST(TrajectoryFailure, FileSizeLimitOnAVtuFrameLeavesNoFrameAndAnEmptySeries) {
   const Command c = run_script("traj_vtk_read.py", fmt::format("--pvd '{}'", dir.file("t.pvd")));
   ASSERT_EQ(c.status, 0) << c.output;
   EXPECT_EQ(parse_reader_output(c.output, {}).header.at("datasets"), std::vector<std::string>{"0"});
+}
+
+// An HDF5 file is only whole once closed: a file-size limit hit at any frame leaves only
+// `trajectory.h5.part`, and the error names the file.
+TEST(TrajectoryFailure, FileSizeLimitOnH5mdLeavesOnlyThePartFile) {
+  TempDir dir;
+  const Prepared p = prepared_system();
+  const std::string path = dir.file("trajectory.h5");
+  const ChildResult child = in_child_with_file_limit(64 * 1024, [&] {
+    System<2> s = p.system;
+    H5mdTrajectory<2> writer(1, path, kColumns, 0);
+    try {
+      for (int k = 0; k < 1000; ++k, ++s.step) writer.observe(s, p.info());
+    } catch (...) {
+      writer.finish(s);
+      throw;
+    }
+  });
+  ASSERT_EQ(child.status, 0) << child.message;
+  EXPECT_NE(child.message.find("trajectory.h5 (kept as"), std::string::npos) << child.message;
+  EXPECT_FALSE(fs::exists(path)) << "a half-written file is under its final name";
+  EXPECT_TRUE(fs::exists(path + ".part"));
+  EXPECT_LE(fs::file_size(path + ".part"), 64u * 1024u);
+}
+
+TEST(TrajectoryFailure, FullDiskOnAnH5mdFrameStopsEveryLaterFrame) {
+  TempDir dir;
+  const Prepared p = prepared_system();
+  const std::string path = dir.file("t.h5");
+  fs::create_symlink("/dev/full", path + ".part");
+  try {
+    H5mdTrajectory<2> writer(1, path, kColumns, 0);
+    expect_run_error_naming([&] { writer.observe(p.system, p.info()); }, "t.h5");
+    expect_run_error_naming([&] { writer.observe(p.system, p.info()); }, "t.h5");
+    writer.finish(p.system);
+  } catch (const RunError& e) {
+    // HDF5 may already fail to write the header to /dev/full: the same error, at creation.
+    EXPECT_NE(std::string(e.what()).find("t.h5"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(TrajectoryFailure, FullDiskOnALammpsDataFrameLeavesNoFrame) {
+  TempDir dir;
+  const Prepared p = prepared_system();
+  const std::string folder = dir.file("lammps");
+  fs::create_directories(folder);
+  const std::string frame = folder + "/" + lammps_data_frame_name(p.system.step);
+  fs::create_symlink("/dev/full", frame + ".tmp");
+  LammpsDataTrajectory<2> writer(1, folder, false, kColumns);
+  expect_run_error_naming([&] { writer.observe(p.system, p.info()); },
+                          lammps_data_frame_name(p.system.step));
+  EXPECT_FALSE(fs::exists(frame));
+  EXPECT_FALSE(fs::is_symlink(frame + ".tmp")) << "the temporary file must be removed";
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "macromd/io/lammps_data.hpp"
 
 #include <fmt/format.h>
-#include <fmt/os.h>
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +19,7 @@
 #include <unordered_map>
 
 #include "macromd/core/error.hpp"
+#include "macromd/io/atomic_file.hpp"
 
 namespace macromd {
 namespace {
@@ -579,41 +580,33 @@ void write_lammps_data(const std::string& path, const LammpsData& data) {
   std::replace_if(
       title.begin(), title.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
 
-  const std::string tmp = path + ".tmp";
-  try {
-    fmt::ostream out = fmt::output_file(tmp);
-    out.print("{}\n\n{} atoms\n{} atom types\n\n", title, data.atoms.size(), data.n_types);
-    for (int d = 0; d < 3; ++d)
-      out.print("{:.17g} {:.17g} {}lo {}hi\n", data.lo[d], data.hi[d], kAxis[d], kAxis[d]);
-    if (std::any_of(data.masses.begin(), data.masses.end(), [](double m) { return m > 0.0; })) {
-      out.print("\nMasses\n\n");
-      for (std::size_t t = 0; t < data.masses.size(); ++t)
-        if (data.masses[t] > 0.0) out.print("{} {:.17g}\n", t + 1, data.masses[t]);
-    }
-    out.print("\nAtoms # atomic\n\n");
-    for (const LammpsAtom& a : data.atoms)
-      out.print("{} {} {:.17g} {:.17g} {:.17g} {} {} {}\n", a.id, a.type, a.x[0], a.x[1], a.x[2],
-                a.image[0], a.image[1], a.image[2]);
-    if (!data.velocities.empty()) {
-      out.print("\nVelocities\n\n");
-      for (std::size_t i = 0; i < data.atoms.size(); ++i) {
-        const auto& v = data.velocities[i];
-        out.print("{} {:.17g} {:.17g} {:.17g}\n", data.atoms[i].id, v[0], v[1], v[2]);
-      }
-    }
-    out.close();
-  } catch (const std::system_error& e) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw RunError(
-        fmt::format("cannot write LAMMPS data file '{}' (via '{}'): {}", path, tmp, e.what()));
+  // Formatted in memory and written by write_file_atomically: an fmt::ostream that fails on a
+  // full disk throws again from its destructor, which ends the program.
+  fmt::memory_buffer text;
+  const auto out = std::back_inserter(text);
+  fmt::format_to(out, "{}\n\n{} atoms\n{} atom types\n\n", title, data.atoms.size(), data.n_types);
+  for (int d = 0; d < 3; ++d)
+    fmt::format_to(out, "{:.17g} {:.17g} {}lo {}hi\n", data.lo[d], data.hi[d], kAxis[d], kAxis[d]);
+  if (std::any_of(data.masses.begin(), data.masses.end(), [](double m) { return m > 0.0; })) {
+    fmt::format_to(out, "\nMasses\n\n");
+    for (std::size_t t = 0; t < data.masses.size(); ++t)
+      if (data.masses[t] > 0.0) fmt::format_to(out, "{} {:.17g}\n", t + 1, data.masses[t]);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw RunError(fmt::format("cannot rename '{}' to '{}': {}", tmp, path, ec.message()));
+  fmt::format_to(out, "\nAtoms # atomic\n\n");
+  for (const LammpsAtom& a : data.atoms)
+    fmt::format_to(out, "{} {} {:.17g} {:.17g} {:.17g} {} {} {}\n", a.id, a.type, a.x[0], a.x[1],
+                   a.x[2], a.image[0], a.image[1], a.image[2]);
+  if (!data.velocities.empty()) {
+    fmt::format_to(out, "\nVelocities\n\n");
+    for (std::size_t i = 0; i < data.atoms.size(); ++i) {
+      const auto& v = data.velocities[i];
+      fmt::format_to(out, "{} {:.17g} {:.17g} {:.17g}\n", data.atoms[i].id, v[0], v[1], v[2]);
+    }
+  }
+  try {
+    write_file_atomically(path, fmt::to_string(text));
+  } catch (const RunError& e) {
+    throw RunError(fmt::format("cannot write LAMMPS data file '{}': {}", path, e.what()));
   }
 }
 
