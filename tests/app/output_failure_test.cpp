@@ -7,12 +7,16 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/temp_dir.hpp"
@@ -30,6 +34,19 @@ struct Result {
 Result macromd(const std::string& arguments) {
   Result result;
   std::FILE* pipe = popen((std::string(MACROMD_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, got);
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+// Debian's python3-h5py is seen only by /usr/bin/python3 (docs: shared/DESIGN.md).
+Result run_python(const std::string& code) {
+  Result result;
+  std::FILE* pipe = popen(("/usr/bin/python3 -W ignore -c \"" + code + "\" 2>&1").c_str(), "r");
   if (!pipe) return result;
   char buffer[4096];
   std::size_t got = 0;
@@ -130,6 +147,68 @@ temperature = 0.2
   std::string text((std::istreambuf_iterator<char>(resolved)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("compression = 1"), std::string::npos) << text;
   EXPECT_NE(text.find("final = true"), std::string::npos) << text;
+}
+
+// A run killed (SIGKILL: no chance to clean up) while writing H5MD leaves no trajectory.h5, only
+// trajectory.h5.part, which h5py still opens with the frames flushed before the kill.
+TEST(OutputFailure, KilledRunLeavesNoH5mdFileUnderItsFinalName) {
+  testing::TempDir dir("macromd_output_kill");
+  const fs::path scenario = dir.path() / "cube.toml";
+  std::ofstream(scenario) << R"([simulation]
+dimension = 3
+
+[[stage]]
+steps = 100000000
+
+[box]
+hi = [8.96, 8.96, 8.0]
+boundary = ["periodic", "periodic", "reflecting"]
+
+[[species]]
+name = "a"
+
+[[body]]
+species = "a"
+shape = { type = "box", lo = [0, 0, 1], hi = [8.96, 8.96, 6] }
+lattice = { type = "sc", spacing = 1.12 }
+temperature = 0.2
+
+[[output.trajectory]]
+format = "h5md"
+every = 50
+)";
+  const fs::path out = dir.path() / "run";
+  const fs::path part = out / "trajectory.h5.part";
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    execl(MACROMD_BINARY, MACROMD_BINARY, "run", "--quiet", scenario.c_str(), "--out", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // A few frames (~10 kB each after a header of a few kB), or give up after a minute.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::error_code ec;
+  while (std::chrono::steady_clock::now() < deadline &&
+         !(fs::exists(part, ec) && fs::file_size(part, ec) > 40000))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  ASSERT_TRUE(fs::exists(part));
+  EXPECT_FALSE(fs::exists(out / "trajectory.h5"))
+      << "a killed run left a file under its final name";
+  const Result r =
+      run_python(fmt::format("import h5py; f = h5py.File('{}', 'r'); print('frames', "
+                             "f['particles/all/position/value'].shape[0])",
+                             part.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("frames "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("frames 0"), std::string::npos) << r.output;
 }
 
 }  // namespace
