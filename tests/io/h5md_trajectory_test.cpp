@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "io/trajectory_test_support.hpp"
 #include "macromd/core/error.hpp"
@@ -268,6 +270,18 @@ TEST(H5md, CompressionOptionAddsShuffleAndDeflateAndKeepsEveryBit) {
     spec.options["compression"] = bad;
     EXPECT_THROW((void)trajectory_file(spec), InputError) << bad;
   }
+}
+
+// No clock in the file (HDF5's object modification times are switched off): the same run gives
+// the same bytes, as every other output of a deterministic run.
+TEST(H5md, TheSameRunGivesTheSameBytes) {
+  TempDir dir;
+  (void)write_run(small_system_2d(), dir.file("a.h5"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // times have 1 s resolution
+  (void)write_run(small_system_2d(), dir.file("b.h5"));
+  const std::string a = read_text(dir.file("a.h5")), b = read_text(dir.file("b.h5"));
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b) << "two runs of the same system wrote different H5MD files";
 }
 
 }  // namespace

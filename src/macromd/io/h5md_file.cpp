@@ -73,7 +73,9 @@ H5mdFile::H5mdFile(const std::string& path, std::string error_prefix)
     : error_prefix_(std::move(error_prefix)) {
   // Errors are reported through RunError, not printed by the library.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const Handle create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  H5Pset_obj_track_times(create.get(), 0);  // the root group's, as for every object below
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create.get(), H5P_DEFAULT);
   if (file_ < 0) fail("cannot create the file");
 }
 
@@ -98,7 +100,9 @@ std::int64_t H5mdFile::open_object(const std::string& path) const {
 void H5mdFile::group(const std::string& path) {
   const Handle links(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(links.get(), 1);
-  const Handle g(H5Gcreate2(file_, path.c_str(), links.get(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  const Handle props(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(props.get(), 0);  // no clock in the file: same run, same bytes
+  const Handle g(H5Gcreate2(file_, path.c_str(), links.get(), props.get(), H5P_DEFAULT), H5Gclose);
   if (!g.ok()) fail(fmt::format("cannot create group {}", path));
 }
 
@@ -163,8 +167,10 @@ void H5mdFile::attribute(const std::string& object, const std::string& name,
 void H5mdFile::fixed(const std::string& path, Type type, std::size_t count, const void* data) {
   const hsize_t n = count;
   const Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  const Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(props.get(), 0);
   const Handle d(H5Dcreate2(file_, path.c_str(), h5_type(type), space.get(), H5P_DEFAULT,
-                            H5P_DEFAULT, H5P_DEFAULT),
+                            props.get(), H5P_DEFAULT),
                  H5Dclose);
   if (!d.ok() ||
       (count > 0 && H5Dwrite(d.get(), h5_type(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
@@ -185,6 +191,7 @@ int H5mdFile::series(const std::string& path, Type type, std::vector<std::uint64
   const Handle clock_space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
   const Handle clock_props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   H5Pset_chunk(clock_props.get(), 1, &clock_chunk);
+  H5Pset_obj_track_times(clock_props.get(), 0);
   added.step = H5Dcreate2(added.group, "step", H5T_NATIVE_INT64, clock_space.get(), H5P_DEFAULT,
                           clock_props.get(), H5P_DEFAULT);
   added.time = H5Dcreate2(added.group, "time", H5T_NATIVE_DOUBLE, clock_space.get(), H5P_DEFAULT,
@@ -206,6 +213,7 @@ int H5mdFile::series(const std::string& path, Type type, std::vector<std::uint64
       H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()), H5Sclose);
   const Handle value_props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   H5Pset_chunk(value_props.get(), static_cast<int>(chunk.size()), chunk.data());
+  H5Pset_obj_track_times(value_props.get(), 0);
   if (compression > 0) {
     H5Pset_shuffle(value_props.get());
     H5Pset_deflate(value_props.get(), static_cast<unsigned>(compression));

@@ -31,6 +31,7 @@
 // value datasets are extendible along time and chunked one frame deep and ~1 MiB wide;
 // `compression` > 0 adds HDF5's shuffle and deflate (gzip) at that level.
 //
+// HDF5's object modification times are switched off, so that the same run writes the same bytes.
 // The file is written as `path.part`, flushed after each frame, and renamed to `path` by
 // finish(): an HDF5 file is only complete once closed, so a file under the final name is always
 // whole, and a run that stops early leaves `path.part`.
