@@ -284,5 +284,33 @@ TEST(H5md, TheSameRunGivesTheSameBytes) {
   EXPECT_TRUE(a == b) << "two runs of the same system wrote different H5MD files";
 }
 
+// A stage of zero steps shows the observers the same step twice: the frame is rewritten, not
+// added, and holds the later state.
+TEST(H5md, TheSameStepTwiceIsOneFrameWithTheLaterState) {
+  ASSERT_TRUE(python_module("h5py", "python3-h5py"));
+  TempDir dir;
+  System<2> s;
+  s.box = {{{0.0, 0.0}}, {{10.0, 10.0}}, {Boundary::kPeriodic, Boundary::kPeriodic}};
+  s.pairs = PairTable({Species{"a", 1.0, 1.0, 1.0}}, 2.5);
+  s.particles.add({{1, 2}}, {{0, 0}}, 0, 1);
+  s.particles.add({{3, 4}}, {{0, 0}}, 0, 2);
+  StepInfo<2> info;
+  const std::string path = dir.file("twice.h5");
+  H5mdTrajectory<2> writer(5, path, {Q::kPosition}, 0);
+  writer.observe(s, info);
+  s.step = 5;
+  writer.observe(s, info);
+  s.particles.x[0][0] = 1.25;  // e.g. a thermostat at the start of the next stage
+  writer.observe(s, info);
+  writer.finish(s);
+  const ReaderOutput out = read_h5py(path);
+  EXPECT_EQ(values(out.header, "series:position"), (std::vector<std::string>{"2", "2", "2"}));
+  ASSERT_EQ(out.frames.size(), 2u);
+  EXPECT_EQ(values(out.frames[1], "position_step"), std::vector<std::string>{"5"});
+  EXPECT_EQ(values(out.frames[1], "position"),
+            (std::vector<std::string>{"1.25", "2.0", "3.0", "4.0"}));
+  EXPECT_EQ(values(out.frames[1], "edges_step"), std::vector<std::string>{"5"});
+}
+
 }  // namespace
 }  // namespace macromd

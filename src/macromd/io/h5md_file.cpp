@@ -225,9 +225,11 @@ int H5mdFile::series(const std::string& path, Type type, std::vector<std::uint64
   return static_cast<int>(series_.size() - 1);
 }
 
-void H5mdFile::append(int index, std::int64_t step, double time, const void* values) {
+void H5mdFile::append(int index, std::int64_t step, double time, const void* values,
+                      bool replace_last) {
   Series& s = series_[static_cast<std::size_t>(index)];
-  const hsize_t frame = s.frames;
+  const bool replace = replace_last && s.frames > 0;
+  const hsize_t frame = replace ? s.frames - 1 : s.frames;
   // One frame into a dataset extended by one along time: select [frame, frame + 1) x everything.
   const auto put = [&](hid_t dataset, hid_t type, std::vector<hsize_t> shape, const void* data) {
     std::vector<hsize_t> extent = {frame + 1}, start = {frame}, count = {1};
@@ -248,7 +250,7 @@ void H5mdFile::append(int index, std::int64_t step, double time, const void* val
   if (!put(s.step, H5T_NATIVE_INT64, {}, &step) || !put(s.time, H5T_NATIVE_DOUBLE, {}, &time) ||
       !put(s.value, h5_type(s.type), to_hsize(s.frame_shape), values))
     fail(fmt::format("cannot append frame {} (step {})", frame, step));
-  ++s.frames;
+  if (!replace) ++s.frames;
 }
 
 void H5mdFile::flush() {

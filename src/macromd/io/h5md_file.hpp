@@ -42,8 +42,9 @@ class H5mdFile {
   // for append().
   int series(const std::string& path, Type type, std::vector<std::uint64_t> frame_shape,
              int compression);
-  // Appends one frame (step, time, values in C order of frame_shape) to series `s`.
-  void append(int s, std::int64_t step, double time, const void* values);
+  // Appends one frame (step, time, values in C order of frame_shape) to series `s`; with
+  // `replace_last`, overwrites its last frame instead (there must be one).
+  void append(int s, std::int64_t step, double time, const void* values, bool replace_last = false);
 
   // Writes what HDF5 holds in memory to the file, so that a full disk shows up now.
   void flush();

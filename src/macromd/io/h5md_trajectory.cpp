@@ -17,7 +17,8 @@ namespace {
 using Type = H5mdFile::Type;
 constexpr char kParticles[] = "particles/all";
 
-// The H5MD element of a time-dependent column (position, id and the per-particle quantities).
+// The H5MD element of a column: its scenario name (H5MD's own position, velocity, force, id and
+// species are spelled the same).
 [[nodiscard]] std::string element_name(TrajectoryQuantity q) { return std::string(column_name(q)); }
 
 // Species and groups never change for a particle: time-independent elements.
@@ -122,12 +123,13 @@ void H5mdTrajectory<D>::observe(const System<D>& system, const StepInfo<D>& info
       slot_of_[i] = slot;
     }
     const bool complete = frame.n == slot_ids_.size();
+    const bool again = frames_ > 0 && frame.step == last_step_;
 
     const std::size_t n = slot_ids_.size();
     std::vector<double> edges(D * D, 0.0);  // the edge vectors as rows: a diagonal matrix
     for (int d = 0; d < D; ++d) edges[d * D + d] = frame.box.length(d);
     int series = 0;
-    file_->append(series++, frame.step, frame.time, edges.data());
+    file_->append(series++, frame.step, frame.time, edges.data(), again);
     std::vector<double> reals;
     std::vector<std::int64_t> integers;
     for (const ColumnValues& c : frame.columns) {
@@ -140,7 +142,7 @@ void H5mdTrajectory<D>::observe(const System<D>& system, const StepInfo<D>& info
           for (std::size_t i = 0; i < frame.n; ++i) integers[slot_of_[i]] = c.integer[i];
           data = integers.data();
         }
-        file_->append(series++, frame.step, frame.time, data);
+        file_->append(series++, frame.step, frame.time, data, again);
         continue;
       }
       const void* data = c.real.data();
@@ -150,10 +152,11 @@ void H5mdTrajectory<D>::observe(const System<D>& system, const StepInfo<D>& info
           for (std::size_t k = 0; k < w; ++k) reals[slot_of_[i] * w + k] = c.real[i * w + k];
         data = reals.data();
       }
-      file_->append(series++, frame.step, frame.time, data);
+      file_->append(series++, frame.step, frame.time, data, again);
     }
     file_->flush();
-    ++frames_;
+    if (!again) ++frames_;
+    last_step_ = frame.step;
   } catch (const RunError&) {
     file_.reset();  // closes what can be closed; the file stays as .part
     throw;

@@ -31,6 +31,7 @@
 // value datasets are extendible along time and chunked one frame deep and ~1 MiB wide;
 // `compression` > 0 adds HDF5's shuffle and deflate (gzip) at that level.
 //
+// The same step observed twice (a stage of zero steps) overwrites its frame: one frame per step.
 // HDF5's object modification times are switched off, so that the same run writes the same bytes.
 // The file is written as `path.part`, flushed after each frame, and renamed to `path` by
 // finish(): an HDF5 file is only complete once closed, so a file under the final name is always
@@ -77,6 +78,7 @@ class H5mdTrajectory final : public Observer<D> {
   std::vector<std::int64_t> slot_ids_;  // the first frame's ids, ascending
   std::vector<std::size_t> slot_of_;    // per particle of the current frame: its slot
   std::int64_t frames_ = 0;
+  std::int64_t last_step_ = -1;
 };
 
 }  // namespace macromd
