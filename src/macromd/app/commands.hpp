@@ -22,5 +22,8 @@ struct RunOptions : CommonOptions {
 int run_command(const RunOptions& options);
 int check_command(const CommonOptions& options);
 int init_command(const CommonOptions& options, const std::string& out_file);
+// `macromd units`: the SI map of the scenario's [units]; `sizes` are particle counts for the
+// scaling table (empty: N/4, N, 4N, 16N).
+int units_command(const CommonOptions& options, const std::vector<double>& sizes);
 
 }  // namespace macromd

@@ -75,6 +75,22 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "print nothing but errors");
   init_cmd->add_option("--out", init_out, "output file (.extxyz)")->required();
 
+  CommonOptions units;
+  std::vector<double> unit_sizes;
+  CLI::App* units_cmd = app.add_subcommand(
+      "units", "print what a scenario's reduced units are in SI ([units], docs/units.md)");
+  units_cmd->add_option("scenario", units.scenario, "scenario file (TOML, see docs/scenario.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  units_cmd->add_option("--set", units.sets, "override a scenario key (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  units_cmd
+      ->add_option("--sizes", unit_sizes,
+                   "particle counts for the scaling table (default: N/4, N, 4N, 16N)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
@@ -88,6 +104,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check);
     if (*init_cmd) return init_command(init, init_out);
+    if (*units_cmd) return units_command(units, unit_sizes);
     if (*demo) return run_demo(cells, steps, interval);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);

@@ -389,6 +389,8 @@ void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario) {
   }
 }
 
+PairTable make_pair_table(const Scenario& scenario) { return make_pairs(scenario); }
+
 template void prepare_from_scenario<2>(Simulation<2>&, const Scenario&);
 template void prepare_from_scenario<3>(Simulation<3>&, const Scenario&);
 template Model<2> build_model<2>(const Scenario&);

@@ -35,6 +35,9 @@ struct Model {
 template <int D>
 [[nodiscard]] Model<D> build_model(const Scenario& scenario);
 
+// The pair table of a scenario's species and [[pair]] overrides, as build_model makes it.
+[[nodiscard]] PairTable make_pair_table(const Scenario& scenario);
+
 // Simulation::prepare(), with particles that start too close reported at their body in the
 // scenario file.
 template <int D>

@@ -28,8 +28,8 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage",   "box",  "species", "pair",
-                         "body",       "gravity", "drag", "output"};
+const Names kSections = {"simulation", "stage", "box",    "species", "pair",
+                         "body",       "gravity", "drag", "output", "units"};
 const Names kSimulationKeys = {"name",
                                "dimension",
                                "seed",
@@ -76,6 +76,12 @@ const Names kColormaps = {"viridis", "magma", "diverging"};
 const Names kFieldFormats = {"vti", "csv"};
 const Names kFieldKeys = {"format", "every", "cell_size", "samples", "fields"};
 const Names kFieldNames = {"density", "velocity", "temperature", "pressure"};
+const Names kUnitsKeys = {"sigma",   "epsilon",     "mass",           "body",     "size",
+                          "spacing", "density",     "sound_speed",    "youngs_modulus",
+                          "thickness"};
+const Names kUnitsDirectKeys = {"sigma", "epsilon", "mass"};
+const Names kUnitsMacroKeys = {"body",    "size",        "spacing",
+                               "density", "sound_speed", "youngs_modulus"};
 
 // Keys each shape takes besides `type`.
 const std::map<std::string, Names>& shape_keys() {
@@ -173,6 +179,7 @@ class Validator {
     read_gravity();
     read_drag();
     read_output();
+    read_units();
     return std::move(scenario_);
   }
 
@@ -735,6 +742,102 @@ class Validator {
       out.fields.push_back(std::move(spec));
     }
     out.origin = r.origin();
+  }
+
+  // [units]: either sigma, epsilon and mass, or a macroscopic description of one body (size or
+  // spacing, density, sound_speed or youngs_modulus). Whether `size` fits the body's shape is
+  // checked where shapes are known (engine/scenario_units.cpp).
+  void read_units() {
+    if (!root_.has("units")) return;
+    const TableReader r = root_.sub("units", "[units]");
+    r.allow_only(kUnitsKeys);
+    UnitsSection u;
+    std::string direct_key, macro_key;
+    for (const std::string& key : r.keys()) {
+      if (direct_key.empty() && contains(kUnitsDirectKeys, key)) direct_key = key;
+      if (macro_key.empty() && contains(kUnitsMacroKeys, key)) macro_key = key;
+    }
+    if (!direct_key.empty() && !macro_key.empty())
+      r.fail_key(macro_key,
+                 fmt::format("over-determined: {} is given already, so the units are set directly",
+                             direct_key),
+                 "give either sigma, epsilon and mass, or a description of a body (size or "
+                 "spacing, density, sound_speed or youngs_modulus), not both");
+    if (r.has("thickness")) {
+      if (dim() != 2) r.fail_key("thickness", "only a 2D scenario has a thickness");
+      u.thickness = optional_positive(r, "thickness");
+    }
+    if (direct_key.empty() && macro_key.empty())
+      r.fail_table("needs sigma, epsilon and mass, or a description of a body",
+                   "for example sigma = 2.5e-4, epsilon = 0.02, mass = 3.6e-8; or size = 0.1, "
+                   "density = 2700, sound_speed = 6420");
+    if (!direct_key.empty()) {
+      for (const char* key : {"sigma", "epsilon", "mass"})
+        r.require(key, "sigma (m), epsilon (J) and mass (kg) are given together");
+      u.sigma = optional_positive(r, "sigma");
+      u.epsilon = optional_positive(r, "epsilon");
+      u.mass = optional_positive(r, "mass");
+      u.origin = r.origin();
+      scenario_.units = std::move(u);
+      return;
+    }
+    const auto exactly_one = [&](const char* a, const char* b, const std::string& hint) {
+      if (r.has(a) && r.has(b))
+        r.fail_key(b, fmt::format("over-determined: give {} or {}, not both", a, b));
+      if (!r.has(a) && !r.has(b)) r.fail_table(fmt::format("needs {} or {}", a, b), hint);
+    };
+    exactly_one("size", "spacing", "size = 0.1 (m, the body's extent along x)");
+    r.require("density", "density = 2700 (kg/m^3)");
+    exactly_one("sound_speed", "youngs_modulus", "sound_speed = 6420 (m/s) or youngs_modulus = 70e9 (Pa)");
+    u.body = units_body(r);
+    if (const toml::node* node = r.find("size")) {
+      if (node->is_array()) {
+        u.size = *r.vector("size", dim());
+      } else {
+        u.size = {*r.number("size")};
+      }
+      for (double x : u.size)
+        r.check(x > 0, "size", fmt::format("must be > 0, got {}", x), "the body's size in m");
+    }
+    u.spacing = optional_positive(r, "spacing");
+    u.density = optional_positive(r, "density");
+    u.sound_speed = optional_positive(r, "sound_speed");
+    u.youngs_modulus = optional_positive(r, "youngs_modulus");
+    u.origin = r.origin();
+    scenario_.units = std::move(u);
+  }
+
+  // units.body, or the first free body that fills a shape; it must be a hex (2D) or fcc (3D)
+  // crystal filled by spacing or density, the lattices whose elastic constants are known.
+  std::string units_body(const TableReader& r) const {
+    const BodySection* body = nullptr;
+    if (const auto name = r.string("body")) {
+      for (const auto& b : scenario_.bodies)
+        if (b.name == *name) body = &b;
+      if (body == nullptr)
+        r.fail("body", fmt::format("unknown body '{}'", *name),
+               suggestion_hint(*name, body_names(), "known bodies"));
+    } else {
+      for (const auto& b : scenario_.bodies)
+        if (body == nullptr && b.role == "free" && b.shape) body = &b;
+      if (body == nullptr)
+        r.fail_table("no free body filled from a shape to describe",
+                     "name one with body = \"...\"");
+    }
+    const std::string crystal = dim() == 2 ? "hex" : "fcc";
+    const std::string at = fmt::format("body '{}'", body->name);
+    if (!body->lattice)
+      r.fail(r.has("body") ? "body" : "density",
+             fmt::format("{} is imported; a material is matched on a {} crystal body", at,
+                         crystal));
+    if (body->lattice->type != crystal || body->lattice->count)
+      r.fail(r.has("body") ? "body" : "density",
+             fmt::format("{} is a {} fill{}; a material is matched on a {} lattice filled by "
+                         "spacing or density",
+                         at, body->lattice->type, body->lattice->count ? " by count" : "",
+                         crystal),
+             "or give sigma, epsilon and mass directly");
+    return body->name;
   }
 
   TableReader root_;

@@ -96,6 +96,29 @@ void append_outputs(std::string& out, std::string_view table, std::string_view c
   }
 }
 
+// [units] as written: the direct style, or the described body with its values.
+std::string units_text(const UnitsSection& u) {
+  std::string out = "\n[units]\n";
+  const auto line = [&out](const char* key, const std::optional<double>& value) {
+    if (value) out += fmt::format("{} = {}\n", key, toml_float(*value));
+  };
+  if (u.direct()) {
+    line("sigma", u.sigma);
+    line("epsilon", u.epsilon);
+    line("mass", u.mass);
+  } else {
+    out += fmt::format("body = {}\n", toml_string(u.body));
+    if (u.size.size() == 1) out += fmt::format("size = {}\n", toml_float(u.size[0]));
+    if (u.size.size() > 1) out += fmt::format("size = {}\n", toml_floats(u.size));
+    line("spacing", u.spacing);
+    line("density", u.density);
+    line("sound_speed", u.sound_speed);
+    line("youngs_modulus", u.youngs_modulus);
+  }
+  line("thickness", u.thickness);
+  return out;
+}
+
 }  // namespace
 
 std::string to_resolved_toml(const Scenario& s) {
@@ -169,6 +192,7 @@ std::string to_resolved_toml(const Scenario& s) {
   append_outputs(out, "trajectory", "columns", s.output.trajectories, false);
   append_outputs(out, "image", "color_by", s.output.images, true);
   append_outputs(out, "field", "fields", s.output.fields, false);
+  if (s.units) out += units_text(*s.units);
   return out;
 }
 

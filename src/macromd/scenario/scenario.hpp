@@ -169,6 +169,21 @@ struct OutputSection {
   Origin origin;
 };
 
+// [units] (docs/units.md): what the reduced units are in SI, given directly (sigma, epsilon,
+// mass) or derived from a macroscopic description of one body (core/units.hpp). Values in SI.
+struct UnitsSection {
+  std::optional<double> sigma, epsilon, mass;  // m, J, kg: the direct style
+  std::string body;                            // macroscopic style: the body that is the object
+  std::vector<double> size;                    // m: its extent along x, or along every axis
+  std::optional<double> spacing;               // m: its real nearest-neighbour distance
+  std::optional<double> density;               // kg/m^3
+  std::optional<double> sound_speed;           // m/s, longitudinal
+  std::optional<double> youngs_modulus;        // Pa
+  std::optional<double> thickness;             // m, 2D only
+  [[nodiscard]] bool direct() const { return sigma.has_value(); }
+  Origin origin;
+};
+
 struct Scenario {
   std::string file;  // path of the scenario file as given
   SimulationSection simulation;
@@ -180,6 +195,7 @@ struct Scenario {
   std::vector<GravitySection> gravity;
   std::vector<DragSection> drag;
   OutputSection output;
+  std::optional<UnitsSection> units;
 
   [[nodiscard]] std::int64_t total_steps() const {
     std::int64_t n = 0;
