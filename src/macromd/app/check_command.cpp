@@ -11,6 +11,7 @@
 #include "macromd/app/progress.hpp"
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/engine/build_model.hpp"
+#include "macromd/engine/scenario_units.hpp"
 
 namespace macromd {
 namespace {
@@ -30,6 +31,7 @@ std::size_t engine_bytes(const Simulation<D>& sim) {
 template <int D>
 int check_scenario(const Scenario& scenario) {
   validate_outputs(scenario);
+  const std::optional<UnitsReport> units = scenario_units(scenario);
   Model<D> model = build_model<D>(scenario);
   const System<D>& system = model.system;
   fmt::print("scenario {} ('{}'): {}D, seed {}, timestep {}\n", scenario.file,
@@ -42,6 +44,10 @@ int check_scenario(const Scenario& scenario) {
         fmt::format("{}{} {}", d ? ", " : "", kAxisName[d], to_string(system.box.boundary[d]));
   }
   fmt::print("box: [{}] to [{}] ({})\n", lo, hi, boundary);
+  if (units)
+    fmt::print("units: sigma = {}, tau = {}, v_T = {} (macromd units shows all)\n",
+               format_si(units->units.sigma, "m"), format_si(units->units.time(), "s"),
+               format_si(units->units.velocity(), "m/s"));
   fmt::print("bodies:\n");
   std::size_t total = 0;
   for (const BodyReport& b : model.bodies) {

@@ -13,7 +13,7 @@
 namespace macromd {
 
 std::string manifest_json(const Manifest& m) {
-  const nlohmann::ordered_json j = {
+  nlohmann::ordered_json j = {
       {"program", "macromd"},
       {"version", kVersion},
       {"git_commit", kGitCommit},
@@ -37,6 +37,20 @@ std::string manifest_json(const Manifest& m) {
       {"error", m.error},
       {"exit_status", m.exit_status},
   };
+  if (m.units) {
+    // Every unit in SI, so that a reader converts any reduced column without macromd.
+    const UnitSystem& u = *m.units;
+    j["units"] = {{"sigma_m", u.sigma},
+                  {"epsilon_J", u.epsilon},
+                  {"mass_kg", u.mass},
+                  {"tau_s", u.time()},
+                  {"velocity_m_per_s", u.velocity()},
+                  {"force_N", u.force()},
+                  {"pressure_Pa", u.pressure()},
+                  {"temperature_K", u.temperature()},
+                  {"mass_density_kg_per_m3", u.mass_density()}};
+    if (u.dimension == 2) j["units"]["thickness_m"] = u.thickness;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -2,7 +2,10 @@
 // manifest.json: what ran, where, how and how fast (docs/file-formats.md). Written when the run
 // starts (status "running") and again when it ends, atomically each time.
 #include <cstdint>
+#include <optional>
 #include <string>
+
+#include "macromd/core/units.hpp"
 
 namespace macromd {
 
@@ -26,6 +29,7 @@ struct Manifest {
   std::string status = "running";  // running, completed, failed
   std::string error;
   int exit_status = 0;
+  std::optional<UnitSystem> units;  // the scenario's [units], written as "units" when set
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);

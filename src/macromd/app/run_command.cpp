@@ -16,6 +16,7 @@
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/build_model.hpp"
+#include "macromd/engine/scenario_units.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
@@ -32,6 +33,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
   prepare_from_scenario(sim,
                         scenario);  // the last input checks: nothing is written before they pass
+  const std::optional<UnitsReport> units = scenario_units(scenario);
+  const double tau_si = units ? units->units.time() : 0.0;
 
   const std::string dir = options.out.empty()
                               ? (std::filesystem::path("runs") / scenario.simulation.name).string()
@@ -53,6 +56,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   manifest.start_time = utc_now_iso8601();
   manifest.particles = static_cast<std::int64_t>(particles);
   manifest.planned_steps = scenario.total_steps();
+  if (units) manifest.units = units->units;
   write_manifest(in_dir("manifest.json"), manifest);
 
   const std::int64_t last_step = sim.system().step + scenario.total_steps();
@@ -67,13 +71,14 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   auto thermo = std::make_unique<ThermoLog<D>>(scenario.output.thermo, in_dir("thermo.csv"),
                                                options.quiet ? nullptr : &std::cout);
   thermo->set_final_step(last_step);
+  thermo->set_time_unit_si(tau_si);
   for (const OutputSpec& spec : scenario.output.trajectories) {
     auto writer = make_trajectory_writer<D>(spec, dir);
     writer->set_final_step(last_step);
     sim.add_observer(std::move(writer));
   }
   for (const OutputSpec& spec : scenario.output.images) {
-    auto writer = make_image_writer<D>(spec, dir, scenario.simulation.name);
+    auto writer = make_image_writer<D>(spec, dir, scenario.simulation.name, tau_si);
     writer->set_final_step(last_step);
     sim.add_observer(std::move(writer));
   }

@@ -37,6 +37,13 @@ void print_derivation(const UnitsReport& r, int dim) {
     fmt::print("  size          {} along x = {:.6g} sigma  ->  sigma = {}\n",
                format_si(r.body_extent * u.sigma, "m"), r.body_extent, format_si(u.sigma, "m"));
   fmt::print("  spacing       {:.6g} sigma = {}\n", r.body_spacing, format_si(r.spacing_si, "m"));
+  const double strain = r.body_spacing / r.zero_pressure_spacing - 1.0;
+  if (std::abs(strain) > 0.01)
+    fmt::print(
+        "  note          the body is filled {:.1f}% {} than the crystal at rest ({:.6g} sigma): "
+        "it starts under {}\n",
+        std::abs(strain) * 100, strain > 0 ? "wider" : "closer", r.zero_pressure_spacing,
+        strain > 0 ? "tension" : "compression");
   if (dim == 2) fmt::print("  thickness     {} (out of the plane)\n", format_si(u.thickness, "m"));
   fmt::print("  particle      {}: {} of material at {}\n", format_si(r.particle_mass_si, "kg"),
              format_si(r.volume_si, "m^3"), format_si(r.density_si, "kg/m^3"));
@@ -129,15 +136,15 @@ int units_of(const Scenario& scenario, const std::vector<double>& sizes) {
   }
   fmt::print("sizes: K times the particles makes every side K^(1/{}) longer\n", dim);
   fmt::print(
-      "  paper's rule (Fig. 2): the same reduced material and a tool speed ~ N^(1/{}): the\n"
-      "    process takes the same number of steps, each size a different physical system\n",
+      "  paper's rule (Fig. 2): the same reduced material, tool or projectile speed ~ N^(1/{}):\n"
+      "    the process takes as many steps at every size; each size is another physical system\n",
       dim);
   if (report)
     fmt::print(
         "  the same object and material in SI: sigma and tau ~ N^(-1/{}), the same reduced\n"
-        "    tool speed, more steps for the same real time\n",
+        "    speed, more steps for the same real time (steps: this run's length at that size)\n",
         dim);
-  fmt::print("  {:>12} {:>9} {:>14}", "particles", "side x", "tool speed");
+  fmt::print("  {:>12} {:>9} {:>14}", "particles", "side x", "speed");
   if (report) fmt::print(" {:>12} {:>12} {:>14}", "sigma", "tau", "steps (same s)");
   fmt::print("\n");
   for (double n : ns) {

@@ -60,11 +60,13 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   history_.push_back(t);
   if (csv_ && !header_written_) {
     // The tool columns are known only once the engine has opened its ledger.
-    std::fputs((csv_header(t.tools) + "\n").c_str(), csv_);
+    const std::string si = time_unit_si_ > 0 ? ",time_si" : "";
+    std::fputs((csv_header(t.tools) + si + "\n").c_str(), csv_);
     header_written_ = true;
   }
   if (csv_) {
-    const std::string row = csv_row(t) + "\n";
+    const std::string si = time_unit_si_ > 0 ? fmt::format(",{:.15g}", t.time * time_unit_si_) : "";
+    const std::string row = csv_row(t) + si + "\n";
     if (std::fputs(row.c_str(), csv_) == EOF)
       throw RunError(fmt::format("cannot write {}.part: {}", csv_path_, std::strerror(errno)));
   }

@@ -7,6 +7,7 @@
 //   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds,
 //   then per tool  tool.<name>.force_x, .force_y[, .force_z], .work, .travel, .penetration
 //   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
+//   and last, when the scenario has [units], time_si: the time in seconds (core/units.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
 #include <cstdio>
@@ -32,6 +33,8 @@ class ThermoLog final : public Observer<D> {
   [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
   // Printed before each table line (e.g. to clear a live progress line).
   void set_table_line_prefix(std::string prefix) { line_prefix_ = std::move(prefix); }
+  // Adds the time_si column: reduced time times `tau` (s). 0: no column.
+  void set_time_unit_si(double tau) { time_unit_si_ = tau; }
   [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools);
   [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
 
@@ -42,6 +45,7 @@ class ThermoLog final : public Observer<D> {
   std::int64_t rows_printed_ = 0;
   std::string line_prefix_;
   bool header_written_ = false;
+  double time_unit_si_ = 0.0;
   std::vector<Thermo<D>> history_;
 };
 

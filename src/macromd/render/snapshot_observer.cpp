@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "macromd/core/error.hpp"
+#include "macromd/core/units.hpp"
 #include "macromd/render/movie.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_reader.hpp"
@@ -209,6 +210,13 @@ ImageSettings read_image_settings(const OutputSpec& spec, int dimension) {
   return out;
 }
 
+std::string frame_title(const std::string& title, std::int64_t step, double time,
+                        double time_unit_si) {
+  std::string out = fmt::format("{}   step {}   t = {:.6g}", title, step, time);
+  if (time_unit_si > 0) out += fmt::format(" ({})", format_si(time * time_unit_si, "s"));
+  return out;
+}
+
 template <int D>
 SnapshotObserver<D>::SnapshotObserver(std::int64_t interval, ImageSettings settings,
                                       std::string run_dir, std::string scenario_name)
@@ -292,9 +300,8 @@ void SnapshotObserver<D>::observe(const System<D>& system, const StepInfo<D>& in
       frame.style = style_;
     }
   }
-  frame.title = fmt::format("{}   step {}   t = {:.6g}",
-                            settings_.title.empty() ? scenario_name_ : settings_.title, system.step,
-                            system.time);
+  frame.title = frame_title(settings_.title.empty() ? scenario_name_ : settings_.title,
+                            system.step, system.time, settings_.time_unit_si);
   renderer_.render(frame);
 
   const std::filesystem::path dir = frames_directory();
@@ -328,19 +335,22 @@ void SnapshotObserver<D>::finish(const System<D>&) {
 
 template <int D>
 std::unique_ptr<Observer<D>> make_image_writer(const OutputSpec& spec, const std::string& run_dir,
-                                               const std::string& scenario_name) {
+                                               const std::string& scenario_name,
+                                               double time_unit_si) {
   if (spec.every <= 0)
     throw InputError(fmt::format("output.image.every: must be > 0, got {}", spec.every),
                      spec.origin.of("every"));
-  return std::make_unique<SnapshotObserver<D>>(spec.every, read_image_settings(spec, D), run_dir,
+  ImageSettings settings = read_image_settings(spec, D);
+  settings.time_unit_si = time_unit_si;
+  return std::make_unique<SnapshotObserver<D>>(spec.every, std::move(settings), run_dir,
                                                scenario_name);
 }
 
 template class SnapshotObserver<2>;
 template class SnapshotObserver<3>;
 template std::unique_ptr<Observer<2>> make_image_writer<2>(const OutputSpec&, const std::string&,
-                                                           const std::string&);
+                                                           const std::string&, double);
 template std::unique_ptr<Observer<3>> make_image_writer<3>(const OutputSpec&, const std::string&,
-                                                           const std::string&);
+                                                           const std::string&, double);
 
 }  // namespace macromd

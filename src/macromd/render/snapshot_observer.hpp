@@ -23,7 +23,15 @@ struct ImageSettings {
   bool movie = true;
   int fps = 24;
   std::string directory = "images";  // frames folder in the run directory
+  // The scenario's time unit tau in seconds ([units]): the title shows the time in SI too.
+  // 0: reduced time only. Not an image option; the run sets it.
+  double time_unit_si = 0.0;
 };
+
+// The title line: "<title>   step <n>   t = <reduced>", then "(<SI time>)" when the time unit is
+// known, e.g. "squeeze   step 12000   t = 60 (19.75 µs)".
+[[nodiscard]] std::string frame_title(const std::string& title, std::int64_t step, double time,
+                                      double time_unit_si);
 
 // Reads the options of an image output for a run in `dimension` (2 or 3) dimensions. Throws
 // InputError at spec.origin.of(key) for an unknown key or colour quantity, a quantity not
@@ -71,6 +79,7 @@ class SnapshotObserver final : public Observer<D> {
 template <int D>
 [[nodiscard]] std::unique_ptr<Observer<D>> make_image_writer(const OutputSpec& spec,
                                                              const std::string& run_dir,
-                                                             const std::string& scenario_name);
+                                                             const std::string& scenario_name,
+                                                             double time_unit_si = 0.0);
 
 }  // namespace macromd
