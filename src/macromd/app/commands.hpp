@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of `macromd`. Each returns the process exit status: 0 success, 1 a failed
 // run, 2 bad input (InputError is thrown and mapped to 2 by main).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,21 @@ struct RunOptions : CommonOptions {
   std::string command_line;
 };
 
+struct RenderOptions {  // `macromd render RUN_DIR ...` (app/render_command.cpp)
+  std::string run_dir;
+  std::optional<int> frame;  // index into the trajectory's frames; unset: the last
+  bool all = false;          // every frame, and a movie if ffmpeg exists
+  std::string color_by, size, colormap, out;  // empty: the run's image settings
+  std::vector<double> range;                  // MIN,MAX of the colour bar
+  bool no_movie = false;
+};
+
 int run_command(const RunOptions& options);
 int check_command(const CommonOptions& options);
 int init_command(const CommonOptions& options, const std::string& out_file);
 // `macromd units`: the SI map of the scenario's [units]; `sizes` are particle counts for the
 // scaling table (empty: N/4, N, 4N, 16N).
 int units_command(const CommonOptions& options, const std::vector<double>& sizes);
+int render_command(const RenderOptions& options);
 
 }  // namespace macromd

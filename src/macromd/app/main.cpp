@@ -91,6 +91,23 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
 
+  RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "draw PNG frames of a finished run from its trajectory (docs/rendering.md)");
+  render_cmd->add_option("run_dir", render.run_dir, "run directory written by macromd run")
+      ->required();
+  auto* frame_opt = render_cmd->add_option(
+      "--frame", render.frame, "the N-th frame of the trajectory, from 0 (default: the last)");
+  render_cmd->add_flag("--all", render.all, "every frame, and movie.mp4 if ffmpeg is installed")
+      ->excludes(frame_opt);
+  render_cmd->add_option("--color-by", render.color_by,
+                         "species, group or a per-particle column of the trajectory");
+  render_cmd->add_option("--size", render.size, "WIDTHxHEIGHT in pixels, e.g. 1280x720");
+  render_cmd->add_option("--colormap", render.colormap, "viridis, magma or diverging");
+  render_cmd->add_option("--range", render.range, "MIN,MAX of the colour bar")->delimiter(',');
+  render_cmd->add_option("--out", render.out, "folder of the frames (default RUN_DIR/render)");
+  render_cmd->add_flag("--no-movie", render.no_movie, "with --all: frames only");
+
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
@@ -105,6 +122,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return check_command(check);
     if (*init_cmd) return init_command(init, init_out);
     if (*units_cmd) return units_command(units, unit_sizes);
+    if (*render_cmd) return render_command(render);
     if (*demo) return run_demo(cells, steps, interval);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
