@@ -61,6 +61,27 @@ TEST(UnitsCommand, WorkedExampleOfTheDocsIsWhatTheProgramPrints) {
     EXPECT_NE(r.output.find(shown), std::string::npos) << shown << "\n" << r.output;
 }
 
+TEST(UnitsCommand, SizesOfTheScalingTableAndAScenarioWithoutUnits) {
+  const auto r = run_macromd("units tests/app/data/aluminium-slab.toml --sizes 25000,400000",
+                             MACROMD_SOURCE_DIR);
+  ASSERT_EQ(r.status, 0) << r.output;
+  // 400000 / 100290 particles: sides x sqrt(3.988) = 1.997; the paper's speed 0.14745 x 1.99711;
+  // sigma 223.2 um / 1.997; the run's 40000 steps x 1.997.
+  EXPECT_NE(
+      r.output.find("400000     1.997       0.294473     111.8 µm     164.8 ns          79884"),
+      std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("25000    0.4993"), std::string::npos) << r.output;
+  testing::TempDir dir;
+  std::string text = slurp(std::string(MACROMD_SOURCE_DIR) + "/tests/app/data/aluminium-slab.toml");
+  text = text.substr(0, text.find("[units]"));
+  std::ofstream(dir.file("plain.toml")) << text;
+  const auto plain = run_macromd("units " + dir.file("plain.toml"));
+  ASSERT_EQ(plain.status, 0) << plain.output;
+  EXPECT_NE(plain.output.find("no [units] section"), std::string::npos) << plain.output;
+  EXPECT_NE(plain.output.find("time step       0.005 tau\n"), std::string::npos) << plain.output;
+}
+
 TEST(UnitsCommand, EpsilonGoesAsTheSoundSpeedSquaredAndSigmaAsTheSize) {
   const std::string file = "tests/app/data/aluminium-slab.toml";
   const auto value = [](const std::string& out, const std::string& row) {

@@ -9,6 +9,7 @@
 
 #include "macromd/render/colormap.hpp"
 #include "macromd/render/frame_renderer.hpp"
+#include "macromd/render/snapshot_observer.hpp"
 #include "render/render_test_support.hpp"
 #include "support/cli_run.hpp"
 
@@ -170,6 +171,38 @@ TEST_F(RenderCommand, AllFramesAndAMovie) {
   }
   EXPECT_TRUE(fs::exists(run_ + "/render/movie.mp4")) << r.output;  // ffmpeg: scripts/setup
   EXPECT_GT(fs::file_size(run_ + "/render/movie.mp4"), 0u);
+}
+
+TEST(RenderCommandHelp, ListsItsOptions) {
+  const auto r = run_macromd("render --help");
+  EXPECT_EQ(r.status, 0) << r.output;
+  for (const char* option : {"--frame", "--all", "--color-by", "--size", "--out", "--colormap"})
+    EXPECT_NE(r.output.find(option), std::string::npos) << option << "\n" << r.output;
+}
+
+// The title line the run's images and `macromd render` share: SI time when the unit is known.
+TEST(FrameTitle, ShowsTheSiTimeWhenUnitsAreSet) {
+  EXPECT_EQ(frame_title("slab", 200, 1.0, 0.0), "slab   step 200   t = 1");
+  EXPECT_EQ(frame_title("slab", 200, 60.0, 329.1e-9), "slab   step 200   t = 60 (19.75 µs)");
+  OutputSpec spec;
+  spec.format = "png";
+  spec.every = 10;
+  spec.columns = {"species"};
+  spec.options["size"] = "[320, 200]";
+  testing::ScratchDir dir;
+  auto observer = make_image_writer<2>(spec, dir.path().string(), "slab", 2e-3);
+  System<2> system;
+  system.box.hi = {10.0, 10.0};
+  system.pairs = PairTable({Species{"a", 1.0, 1.0, 1.0}});
+  system.particles.add({5.0, 5.0}, {0.0, 0.0}, 0, 1);
+  system.step = 100;
+  system.time = 0.5;
+  const std::array<std::vector<double>, 2> v = {std::vector<double>{0.0}, std::vector<double>{0.0}};
+  StepInfo<2> info;
+  info.velocity = &v;
+  observer->observe(system, info);
+  const auto& snapshot = dynamic_cast<SnapshotObserver<2>&>(*observer);
+  EXPECT_NE(snapshot.renderer().layout().find_label("slab   step 100   t = 0.5 (1 ms)"), nullptr);
 }
 
 TEST_F(RenderCommand, BadRequestsExitTwoNamingWhatIsWrong) {
