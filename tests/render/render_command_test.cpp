@@ -119,11 +119,10 @@ class RenderCommand : public ::testing::Test {
   std::string run_ = dir_.file("run");
 };
 
-TEST_F(RenderCommand, LastFrameBySpeciesHasEveryBodyInItsColourAndPlace) {
-  const auto r = run_macromd("render " + run_ + " --size 640x400");
-  ASSERT_EQ(r.status, 0) << r.output;
-  const auto image = testing::read_png(run_ + "/render/frame_000000020.png");
-  ASSERT_TRUE(image.ok);
+// The bodies of kScenario in their colours and relative places, in a 640 x 400 frame.
+void expect_bodies_in_place(const std::string& png) {
+  const auto image = testing::read_png(png);
+  ASSERT_TRUE(image.ok) << png;
   EXPECT_EQ(image.width, 640);
   EXPECT_EQ(image.height, 400);
   const Blob slab = blob_of(image, pack(categorical_color(0)));
@@ -142,6 +141,25 @@ TEST_F(RenderCommand, LastFrameBySpeciesHasEveryBodyInItsColourAndPlace) {
   EXPECT_NEAR((slab.y - tool.y) / per_sigma, 11.0, 0.7);
   // The lone particle is a disc of diameter sigma.
   EXPECT_NEAR((lone.x_hi - lone.x_lo + 1) / per_sigma, 1.0, 0.25);
+}
+
+TEST_F(RenderCommand, LastFrameBySpeciesHasEveryBodyInItsColourAndPlace) {
+  const auto r = run_macromd("render " + run_ + " --size 640x400");
+  ASSERT_EQ(r.status, 0) << r.output;
+  expect_bodies_in_place(run_ + "/render/frame_000000020.png");
+}
+
+TEST_F(RenderCommand, ReadsALammpsDumpTrajectoryToo) {
+  std::string text = kScenario;
+  text.replace(text.find("[[output.trajectory]]\n"), 22,
+               "[[output.trajectory]]\nformat = \"lammps-dump\"\n");
+  std::ofstream(dir_.file("dump.toml")) << text;
+  const std::string run = dir_.file("dump");
+  ASSERT_EQ(run_macromd("run " + dir_.file("dump.toml") + " --out " + run + " --quiet").status, 0);
+  ASSERT_TRUE(fs::exists(run + "/trajectory.dump"));
+  const auto r = run_macromd("render " + run + " --size 640x400 --frame 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  expect_bodies_in_place(run + "/render/frame_000000020.png");
 }
 
 TEST_F(RenderCommand, FrameAndColourChosenOnTheCommandLine) {

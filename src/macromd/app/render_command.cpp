@@ -2,7 +2,8 @@
 // user can re-colour, resize or re-frame without running again (docs/rendering.md). The run's
 // scenario.resolved.toml gives the box, the species (sizes, names, masses), the bodies (tools
 // and fixed groups drawn grey) and the defaults of its first [[output.image]]; the extended XYZ
-// trajectory gives the particles. Frames are drawn by the same FrameRenderer as during a run.
+// (or LAMMPS dump) trajectory gives the particles. Frames are drawn by the same FrameRenderer as
+// during a run.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include "macromd/core/error.hpp"
 #include "macromd/engine/scenario_units.hpp"
 #include "macromd/io/extxyz.hpp"
+#include "macromd/io/lammps_dump_reader.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/render/movie.hpp"
 #include "macromd/render/snapshot_observer.hpp"
@@ -28,16 +30,22 @@ namespace fs = std::filesystem;
 
 constexpr int kMinSize = 16, kMaxSize = 16384;  // as read_image_settings allows
 
-// The extended XYZ trajectory the run wrote: its [[output.trajectory]] with format extxyz.
-std::string trajectory_path(const Scenario& scenario, const std::string& run_dir) {
+struct Trajectory {
+  std::string path;
+  std::string format;  // extxyz or lammps-dump
+};
+
+// The trajectory the run wrote: its first [[output.trajectory]] in a format read back here
+// (extended XYZ, or a LAMMPS dump).
+Trajectory trajectory_of(const Scenario& scenario, const std::string& run_dir) {
   std::vector<std::string> others;
   for (const OutputSpec& spec : scenario.output.trajectories) {
-    if (spec.format != "extxyz") {
+    if (spec.format != "extxyz" && spec.format != "lammps-dump") {
       others.push_back(spec.format);
       continue;
     }
     const fs::path path = fs::path(run_dir) / trajectory_file(spec);
-    if (fs::exists(path)) return path.string();
+    if (fs::exists(path)) return {path.string(), spec.format};
     if (fs::exists(path.string() + ".part"))
       throw InputError(
           fmt::format("{}: the trajectory is incomplete ({}.part): the run did not "
@@ -47,10 +55,59 @@ std::string trajectory_path(const Scenario& scenario, const std::string& run_dir
                                  path.filename().string()));
   }
   throw InputError(
-      fmt::format("{}: no trajectory in the run directory: the run wrote no extended XYZ "
-                  "trajectory{}",
+      fmt::format("{}: no trajectory in the run directory: the run wrote no extended XYZ or "
+                  "LAMMPS dump trajectory{}",
                   run_dir, others.empty() ? "" : fmt::format(" (only {})", join(others))),
       {}, "run the scenario with [[output.trajectory]] format = \"extxyz\"");
+}
+
+// A dump frame as the extended XYZ frame the run would have written: type N is the N-th
+// species, group N the N-th body (io/lammps_dump.hpp), time = step x timestep.
+XyzFrame from_dump(const DumpFrame& d, const Scenario& scenario, const std::string& path) {
+  XyzFrame f;
+  f.n = d.n;
+  f.info["Step"] = fmt::format("{}", d.step);
+  f.info["Time"] = fmt::format("{}", static_cast<double>(d.step) * scenario.simulation.timestep);
+  const auto index = [&](const char* name, std::size_t count, const char* what) {
+    const int c = d.column(name);
+    std::vector<std::string> names;
+    for (std::size_t i = 0; c >= 0 && i < d.n; ++i) {
+      const double k = d.at(i, c);
+      if (!(k >= 1 && k <= static_cast<double>(count) && k == std::floor(k)))
+        throw InputError(fmt::format("{}: atom {} has {} {}, the scenario has {} {}", path, i + 1,
+                                     name, k, count, what));
+      names.push_back(std::string(std::string_view(what) == "species"
+                                      ? scenario.species[static_cast<std::size_t>(k) - 1].name
+                                      : scenario.bodies[static_cast<std::size_t>(k) - 1].name));
+    }
+    return names;
+  };
+  for (const char* axis : {"x", "y", "z"})
+    if (d.column(axis) < 0)
+      throw InputError(fmt::format("{}: the dump has no {} column", path, axis));
+  XyzColumn pos{"pos", 'R', 3, {}, {}, {}};
+  for (std::size_t i = 0; i < d.n; ++i)
+    for (const char* axis : {"x", "y", "z"}) pos.real.push_back(d.at(i, d.column(axis)));
+  f.columns.push_back(std::move(pos));
+  f.columns.push_back(
+      {"type_name", 'S', 1, {}, {}, index("type", scenario.species.size(), "species")});
+  if (d.column("group") >= 0)
+    f.columns.push_back(
+        {"group", 'S', 1, {}, {}, index("group", scenario.bodies.size(), "bodies")});
+  if (d.column("vx") >= 0) {
+    XyzColumn velo{"velo", 'R', 3, {}, {}, {}};
+    for (std::size_t i = 0; i < d.n; ++i)
+      for (const char* c : {"vx", "vy", "vz"})
+        velo.real.push_back(d.column(c) >= 0 ? d.at(i, d.column(c)) : 0.0);
+    f.columns.push_back(std::move(velo));
+  }
+  for (const char* scalar : {"kinetic_energy", "potential_energy", "speed"}) {
+    if (d.column(scalar) < 0) continue;
+    XyzColumn c{scalar, 'R', 1, {}, {}, {}};
+    for (std::size_t i = 0; i < d.n; ++i) c.real.push_back(d.at(i, d.column(scalar)));
+    f.columns.push_back(std::move(c));
+  }
+  return f;
 }
 
 // "1280x720" -> {1280, 720}, each side 16 ... 16384.
@@ -217,8 +274,15 @@ int render_command(const RenderOptions& o) {
         "give a directory written by macromd run");
   const Scenario scenario = load_scenario(resolved.string());
   const int dim = scenario.simulation.dimension;
-  const std::string path = trajectory_path(scenario, o.run_dir);
-  const std::vector<XyzFrame> frames = read_extxyz(path);
+  const Trajectory trajectory = trajectory_of(scenario, o.run_dir);
+  const std::string& path = trajectory.path;
+  std::vector<XyzFrame> frames;
+  if (trajectory.format == "extxyz") {
+    frames = read_extxyz(path);
+  } else {
+    for (const DumpFrame& d : read_lammps_dump(path))
+      frames.push_back(from_dump(d, scenario, path));
+  }
   if (frames.empty()) throw InputError(fmt::format("{}: the trajectory has no frames", path));
   const int last = static_cast<int>(frames.size()) - 1;
 
