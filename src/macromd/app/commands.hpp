@@ -22,8 +22,8 @@ struct RunOptions : CommonOptions {
 
 struct RenderOptions {  // `macromd render RUN_DIR ...` (app/render_command.cpp)
   std::string run_dir;
-  std::optional<int> frame;  // index into the trajectory's frames; unset: the last
-  bool all = false;          // every frame, and a movie if ffmpeg exists
+  std::optional<int> frame;                   // index into the trajectory's frames; unset: the last
+  bool all = false;                           // every frame, and a movie if ffmpeg exists
   std::string color_by, size, colormap, out;  // empty: the run's image settings
   std::vector<double> range;                  // MIN,MAX of the colour bar
   bool no_movie = false;

@@ -63,12 +63,9 @@ void print_derivation(const UnitsReport& r, int dim) {
 int units_of(const Scenario& scenario, const std::vector<double>& sizes) {
   const int dim = scenario.simulation.dimension;
   const std::optional<UnitsReport> report = scenario_units(scenario);
-  std::size_t particles = 0;
-  const auto count = [&]<int D>() {
-    const Model<D> model = build_model<D>(scenario);
-    return model.system.particles.n_local();
-  };
-  particles = dim == 2 ? count.template operator()<2>() : count.template operator()<3>();
+  // Building the particles also checks the scenario as `check` would.
+  const std::size_t particles = with_dimension(
+      scenario, [&]<int D>() { return build_model<D>(scenario).system.particles.n_local(); });
   const double dt = scenario.simulation.timestep;
   const std::int64_t steps = scenario.total_steps();
   fmt::print("scenario {} ('{}'): {}D, {} particles\n", scenario.file, scenario.simulation.name,

@@ -300,8 +300,8 @@ void SnapshotObserver<D>::observe(const System<D>& system, const StepInfo<D>& in
       frame.style = style_;
     }
   }
-  frame.title = frame_title(settings_.title.empty() ? scenario_name_ : settings_.title,
-                            system.step, system.time, settings_.time_unit_si);
+  frame.title = frame_title(settings_.title.empty() ? scenario_name_ : settings_.title, system.step,
+                            system.time, settings_.time_unit_si);
   renderer_.render(frame);
 
   const std::filesystem::path dir = frames_directory();

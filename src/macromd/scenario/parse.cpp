@@ -28,8 +28,8 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage", "box",    "species", "pair",
-                         "body",       "gravity", "drag", "output", "units"};
+const Names kSections = {"simulation", "stage",   "box",  "species", "pair",
+                         "body",       "gravity", "drag", "output",  "units"};
 const Names kSimulationKeys = {"name",
                                "dimension",
                                "seed",
@@ -76,9 +76,8 @@ const Names kColormaps = {"viridis", "magma", "diverging"};
 const Names kFieldFormats = {"vti", "csv"};
 const Names kFieldKeys = {"format", "every", "cell_size", "samples", "fields"};
 const Names kFieldNames = {"density", "velocity", "temperature", "pressure"};
-const Names kUnitsKeys = {"sigma",   "epsilon",     "mass",           "body",     "size",
-                          "spacing", "density",     "sound_speed",    "youngs_modulus",
-                          "thickness"};
+const Names kUnitsKeys = {"sigma",   "epsilon", "mass",        "body",           "size",
+                          "spacing", "density", "sound_speed", "youngs_modulus", "thickness"};
 const Names kUnitsDirectKeys = {"sigma", "epsilon", "mass"};
 const Names kUnitsMacroKeys = {"body",    "size",        "spacing",
                                "density", "sound_speed", "youngs_modulus"};
@@ -788,7 +787,8 @@ class Validator {
     };
     exactly_one("size", "spacing", "size = 0.1 (m, the body's extent along x)");
     r.require("density", "density = 2700 (kg/m^3)");
-    exactly_one("sound_speed", "youngs_modulus", "sound_speed = 6420 (m/s) or youngs_modulus = 70e9 (Pa)");
+    exactly_one("sound_speed", "youngs_modulus",
+                "sound_speed = 6420 (m/s) or youngs_modulus = 70e9 (Pa)");
     u.body = units_body(r);
     if (const toml::node* node = r.find("size")) {
       if (node->is_array()) {
@@ -826,17 +826,20 @@ class Validator {
     }
     const std::string crystal = dim() == 2 ? "hex" : "fcc";
     const std::string at = fmt::format("body '{}'", body->name);
-    if (!body->lattice)
-      r.fail(r.has("body") ? "body" : "density",
-             fmt::format("{} is imported; a material is matched on a {} crystal body", at,
-                         crystal));
-    if (body->lattice->type != crystal || body->lattice->count)
-      r.fail(r.has("body") ? "body" : "density",
-             fmt::format("{} is a {} fill{}; a material is matched on a {} lattice filled by "
-                         "spacing or density",
-                         at, body->lattice->type, body->lattice->count ? " by count" : "",
-                         crystal),
-             "or give sigma, epsilon and mass directly");
+    std::string problem;
+    if (!body->lattice) {
+      problem =
+          fmt::format("{} is imported; a material is matched on a {} crystal body", at, crystal);
+    } else if (body->lattice->type != crystal || body->lattice->count) {
+      problem = fmt::format(
+          "{} is a {} fill{}; a material is matched on a {} lattice filled by spacing or density",
+          at, body->lattice->type, body->lattice->count ? " by count" : "", crystal);
+    }
+    if (!problem.empty()) {
+      const std::string hint = "or give sigma, epsilon and mass directly";
+      if (r.has("body")) r.fail("body", problem, hint);
+      r.fail_table(problem, "name another with body = \"...\", " + hint);
+    }
     return body->name;
   }
 
