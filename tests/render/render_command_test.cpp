@@ -235,6 +235,7 @@ TEST_F(RenderCommand, BadRequestsExitTwoNamingWhatIsWrong) {
       {"render " + run_ + " --colormap virdis", "unknown colormap 'virdis'"},
       {"render " + dir_.file("nothing"), "is not a run directory"},
       {"render " + run_ + " --frame 1 --all", "excludes"},
+      {"render " + run_ + " --out " + run_ + "/manifest.json/frames", "--out: cannot create"},
   };
   for (const auto& c : cases) {
     const auto r = run_macromd(c.arguments);
