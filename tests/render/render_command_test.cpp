@@ -149,17 +149,21 @@ TEST_F(RenderCommand, LastFrameBySpeciesHasEveryBodyInItsColourAndPlace) {
   expect_bodies_in_place(run_ + "/render/frame_000000020.png");
 }
 
-TEST_F(RenderCommand, ReadsALammpsDumpTrajectoryToo) {
-  std::string text = kScenario;
-  text.replace(text.find("[[output.trajectory]]\n"), 22,
-               "[[output.trajectory]]\nformat = \"lammps-dump\"\n");
-  std::ofstream(dir_.file("dump.toml")) << text;
-  const std::string run = dir_.file("dump");
-  ASSERT_EQ(run_macromd("run " + dir_.file("dump.toml") + " --out " + run + " --quiet").status, 0);
-  ASSERT_TRUE(fs::exists(run + "/trajectory.dump"));
-  const auto r = run_macromd("render " + run + " --size 640x400 --frame 2");
-  ASSERT_EQ(r.status, 0) << r.output;
-  expect_bodies_in_place(run + "/render/frame_000000020.png");
+TEST_F(RenderCommand, ReadsLammpsDumpAndVtuTrajectoriesToo) {
+  for (const std::string format : {"lammps-dump", "vtu"}) {
+    std::string text = kScenario;
+    text.replace(text.find("[[output.trajectory]]\n"), 22,
+                 "[[output.trajectory]]\nformat = \"" + format + "\"\n");
+    std::ofstream(dir_.file(format + ".toml")) << text;
+    const std::string run = dir_.file(format);
+    ASSERT_EQ(
+        run_macromd("run " + dir_.file(format + ".toml") + " --out " + run + " --quiet").status, 0);
+    const auto r = run_macromd("render " + run + " --size 640x400 --frame 2");
+    ASSERT_EQ(r.status, 0) << format << "\n" << r.output;
+    expect_bodies_in_place(run + "/render/frame_000000020.png");
+    const auto speed = run_macromd("render " + run + " --frame 2 --color-by kinetic_energy");
+    EXPECT_EQ(speed.status, 0) << format << "\n" << speed.output;
+  }
 }
 
 TEST_F(RenderCommand, FrameAndColourChosenOnTheCommandLine) {

@@ -2,8 +2,8 @@
 // user can re-colour, resize or re-frame without running again (docs/rendering.md). The run's
 // scenario.resolved.toml gives the box, the species (sizes, names, masses), the bodies (tools
 // and fixed groups drawn grey) and the defaults of its first [[output.image]]; the extended XYZ
-// (or LAMMPS dump) trajectory gives the particles. Frames are drawn by the same FrameRenderer as
-// during a run.
+// (or LAMMPS dump, or VTU) trajectory gives the particles. Frames are drawn by the same
+// FrameRenderer as during a run.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_dump_reader.hpp"
 #include "macromd/io/trajectory_factory.hpp"
+#include "macromd/io/vtu_reader.hpp"
 #include "macromd/render/movie.hpp"
 #include "macromd/render/snapshot_observer.hpp"
 #include "macromd/scenario/parse.hpp"
@@ -32,15 +33,15 @@ constexpr int kMinSize = 16, kMaxSize = 16384;  // as read_image_settings allows
 
 struct Trajectory {
   std::string path;
-  std::string format;  // extxyz or lammps-dump
+  std::string format;  // extxyz, lammps-dump or vtu (path: the .pvd)
 };
 
 // The trajectory the run wrote: its first [[output.trajectory]] in a format read back here
-// (extended XYZ, or a LAMMPS dump).
+// (extended XYZ, a LAMMPS dump, or VTU frames listed by a .pvd).
 Trajectory trajectory_of(const Scenario& scenario, const std::string& run_dir) {
   std::vector<std::string> others;
   for (const OutputSpec& spec : scenario.output.trajectories) {
-    if (spec.format != "extxyz" && spec.format != "lammps-dump") {
+    if (spec.format != "extxyz" && spec.format != "lammps-dump" && spec.format != "vtu") {
       others.push_back(spec.format);
       continue;
     }
@@ -55,10 +56,46 @@ Trajectory trajectory_of(const Scenario& scenario, const std::string& run_dir) {
                                  path.filename().string()));
   }
   throw InputError(
-      fmt::format("{}: no trajectory in the run directory: the run wrote no extended XYZ or "
-                  "LAMMPS dump trajectory{}",
+      fmt::format("{}: no trajectory in the run directory: the run wrote no extended XYZ, "
+                  "LAMMPS dump or VTU trajectory{}",
                   run_dir, others.empty() ? "" : fmt::format(" (only {})", join(others))),
       {}, "run the scenario with [[output.trajectory]] format = \"extxyz\"");
+}
+
+// A VTU frame as the extended XYZ frame the run would have written: species and group are
+// indices into the scenario's species and bodies, TimeValue and step in the field data.
+XyzFrame from_vtu(const VtuFrame& v, const Scenario& scenario, const std::string& path) {
+  XyzFrame f;
+  f.n = v.n;
+  if (const VtuArray* step = v.find_field("step"); step && !step->values.empty())
+    f.info["Step"] = fmt::format("{}", static_cast<std::int64_t>(step->values[0]));
+  if (const VtuArray* time = v.find_field("TimeValue"); time && !time->values.empty())
+    f.info["Time"] = fmt::format("{}", time->values[0]);
+  f.columns.push_back({"pos", 'R', 3, v.points, {}, {}});
+  const auto names = [&](const VtuArray& a, const std::vector<std::string>& known) {
+    std::vector<std::string> out;
+    for (double k : a.values) {
+      if (!(k >= 0 && k < static_cast<double>(known.size())))
+        throw InputError(
+            fmt::format("{}: {} index {} is not in the run's scenario", path, a.name, k));
+      out.push_back(known[static_cast<std::size_t>(k)]);
+    }
+    return out;
+  };
+  std::vector<std::string> species, bodies;
+  for (const SpeciesSection& s : scenario.species) species.push_back(s.name);
+  for (const BodySection& b : scenario.bodies) bodies.push_back(b.name);
+  std::vector<std::string> type_names(v.n, species.front());
+  if (const VtuArray* a = v.find_point("species")) type_names = names(*a, species);
+  f.columns.push_back({"type_name", 'S', 1, {}, {}, type_names});
+  if (const VtuArray* a = v.find_point("group"))
+    f.columns.push_back({"group", 'S', 1, {}, {}, names(*a, bodies)});
+  if (const VtuArray* a = v.find_point("velocity"); a && a->components == 3)
+    f.columns.push_back({"velo", 'R', 3, a->values, {}, {}});
+  for (const char* scalar : {"kinetic_energy", "potential_energy", "speed"})
+    if (const VtuArray* a = v.find_point(scalar); a && a->components == 1)
+      f.columns.push_back({scalar, 'R', 1, a->values, {}, {}});
+  return f;
 }
 
 // A dump frame as the extended XYZ frame the run would have written: type N is the N-th
@@ -279,9 +316,12 @@ int render_command(const RenderOptions& o) {
   std::vector<XyzFrame> frames;
   if (trajectory.format == "extxyz") {
     frames = read_extxyz(path);
-  } else {
+  } else if (trajectory.format == "lammps-dump") {
     for (const DumpFrame& d : read_lammps_dump(path))
       frames.push_back(from_dump(d, scenario, path));
+  } else {
+    for (const std::string& file : read_pvd(path))
+      frames.push_back(from_vtu(read_vtu(file), scenario, file));
   }
   if (frames.empty()) throw InputError(fmt::format("{}: the trajectory has no frames", path));
   const int last = static_cast<int>(frames.size()) - 1;
