@@ -311,6 +311,38 @@ int render_command(const RenderOptions& o) {
         "give a directory written by macromd run");
   const Scenario scenario = load_scenario(resolved.string());
   const int dim = scenario.simulation.dimension;
+  // The run's first image output gives the defaults; the command line overrides them. Checked
+  // before the trajectory is read.
+  ImageSettings settings;
+  if (dim == 3) settings.render.projection = *axis_projection("z");
+  if (!scenario.output.images.empty())
+    settings = read_image_settings(scenario.output.images.front(), dim);
+  if (!o.color_by.empty() && o.color_by != settings.color_by) {
+    settings.color_by = o.color_by;
+    settings.render.range.reset();  // the run's range was for its own quantity
+  }
+  if (!o.size.empty()) {
+    const auto size = parse_size(o.size);
+    settings.render.width = size[0];
+    settings.render.height = size[1];
+  }
+  if (!o.colormap.empty()) {
+    const auto map = Colormap::named(o.colormap);
+    if (!map) {
+      const std::vector<std::string> names(Colormap::names().begin(), Colormap::names().end());
+      throw InputError(fmt::format("--colormap: unknown colormap '{}'", o.colormap), {},
+                       suggestion_hint(o.colormap, names, "expected one of"));
+    }
+    settings.render.colormap = *map;
+  }
+  if (!o.range.empty()) {
+    if (o.range.size() != 2 || !(o.range[1] > o.range[0]))
+      throw InputError("--range: expected MIN,MAX with MIN < MAX", {}, "for example --range 0,2");
+    settings.render.range = std::array<double, 2>{o.range[0], o.range[1]};
+  }
+  if (settings.color_by == "species" || settings.color_by == "group") settings.render.range.reset();
+  if (const auto units = scenario_units(scenario)) settings.time_unit_si = units->units.time();
+
   const Trajectory trajectory = trajectory_of(scenario, o.run_dir);
   const std::string& path = trajectory.path;
   std::vector<XyzFrame> frames;
@@ -338,34 +370,6 @@ int render_command(const RenderOptions& o) {
   } else {
     chosen.push_back(last);
   }
-
-  // The run's first image output gives the defaults; the command line overrides them.
-  ImageSettings settings;
-  if (dim == 3) settings.render.projection = *axis_projection("z");
-  if (!scenario.output.images.empty())
-    settings = read_image_settings(scenario.output.images.front(), dim);
-  if (!o.color_by.empty()) settings.color_by = o.color_by;
-  if (!o.size.empty()) {
-    const auto size = parse_size(o.size);
-    settings.render.width = size[0];
-    settings.render.height = size[1];
-  }
-  if (!o.colormap.empty()) {
-    const auto map = Colormap::named(o.colormap);
-    if (!map) {
-      const std::vector<std::string> names(Colormap::names().begin(), Colormap::names().end());
-      throw InputError(fmt::format("--colormap: unknown colormap '{}'", o.colormap), {},
-                       suggestion_hint(o.colormap, names, "expected one of"));
-    }
-    settings.render.colormap = *map;
-  }
-  if (!o.range.empty()) {
-    if (o.range.size() != 2 || !(o.range[1] > o.range[0]))
-      throw InputError("--range: expected MIN,MAX with MIN < MAX", {}, "for example --range 0,2");
-    settings.render.range = std::array<double, 2>{o.range[0], o.range[1]};
-  }
-  if (o.color_by == "species" || o.color_by == "group") settings.render.range.reset();
-  if (const auto units = scenario_units(scenario)) settings.time_unit_si = units->units.time();
 
   // Every request is checked on the first frame before anything is created.
   (void)FrameArrays(frames[chosen.front()], scenario, path)
