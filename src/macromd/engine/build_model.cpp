@@ -527,6 +527,8 @@ std::vector<char> thermostat_groups(const System<D>& system, const StageSection&
   return groups;
 }
 
+PairTable make_pair_table(const Scenario& scenario) { return make_pairs(scenario); }
+
 template void prepare_from_scenario<2>(Simulation<2>&, const Scenario&);
 template void prepare_from_scenario<3>(Simulation<3>&, const Scenario&);
 template std::vector<char> thermostat_groups<2>(const System<2>&, const StageSection&);
