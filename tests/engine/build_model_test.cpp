@@ -251,6 +251,37 @@ TEST(BuildModel, BondsJoinTheLatticeNeighboursOfTheirOwnBodyAcrossPeriodicFaces)
   EXPECT_EQ(m.forces.terms()[1]->name(), "bonds");
 }
 
+// bonds.join: the top plate (three rows, 1.1 above the sheet's top row) is bonded within itself
+// and to the sheet: straight down (1.1) and both diagonals (1.56 < reach 1.65) per particle.
+TEST(BuildModel, JoinedBodiesAreBondedAcrossTheirInterface) {
+  std::string text = kPlates;
+  text.replace(text.find("lo = [0.0, 14.3]"), 16, "lo = [0.0, 13.3]");
+  text += "bonds = { factor = 1.5, stiffness = 10.0, join = [\"sheet\"] }\n";
+  const Model<2> m = build_model<2>(parse(text));
+  EXPECT_EQ(m.bodies[1].particles, 36u * 3);
+  EXPECT_EQ(m.bodies[1].bonds, (36u * 3 + 36u * 2 + 2u * 36 * 2) + 36u * 3);
+  std::size_t across = 0;
+  for (const Bond& b : m.system.bonds) {
+    const bool a_top = b.a > 108, b_top = b.b > 108;
+    if (a_top != b_top) {
+      ++across;
+      EXPECT_EQ(b.stiffness, 10.0);
+    }
+  }
+  EXPECT_EQ(across, 36u * 3);
+  // Joining a body that is out of reach is refused.
+  std::string far = kPlates;
+  far += "bonds = { factor = 1.5, stiffness = 10.0, join = [\"sheet\"] }\n";
+  try {
+    (void)build_model<2>(parse(far));
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("body 'top' joins body 'sheet', but no particle"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(BuildModel, BondsStopAtANonPeriodicFace) {
   std::string text = kPlates;
   text.replace(text.find("[\"periodic\", \"reflecting\"]"), 26, "\"reflecting\"");

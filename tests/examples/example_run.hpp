@@ -47,6 +47,27 @@ inline std::map<std::string, std::vector<double>> read_thermo_csv(const std::str
   return columns;
 }
 
+// One window of a field output (docs/fields.md): its columns by name, one value per cell
+// (`nan` where the cell is not valid).
+inline std::map<std::string, std::vector<double>> read_field_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  do std::getline(in, line);
+  while (!line.empty() && line[0] == '#');
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t c = 0; c < names.size() && std::getline(row, cell, ','); ++c)
+      columns[names[c]].push_back(std::stod(cell));
+  }
+  return columns;
+}
+
 // Runs `examples/<name>.toml` with the given extra arguments into `out` (2 threads). Fails the
 // test, with the program's output, if the run does not succeed.
 inline ExampleRun run_example(const std::string& name, const std::string& arguments,

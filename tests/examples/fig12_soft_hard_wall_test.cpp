@@ -21,7 +21,7 @@ TEST(Fig12SoftHardWall, HardWallSlowsTheProjectileMoreThanTheSoftOne) {
 
   const double start_y = group_mean(soft.frames.front(), "projectile", "pos", 1);
   const double start_vy = group_mean(soft.frames.front(), "projectile", "velo", 1);
-  EXPECT_NEAR(start_vy, -8.0, 1e-12);
+  EXPECT_NEAR(start_vy, -3.0, 1e-12);
   const double soft_y = group_mean(soft.frames.back(), "projectile", "pos", 1);
   const double hard_y = group_mean(hard.frames.back(), "projectile", "pos", 1);
   const double soft_vy = group_mean(soft.frames.back(), "projectile", "velo", 1);
@@ -32,10 +32,10 @@ TEST(Fig12SoftHardWall, HardWallSlowsTheProjectileMoreThanTheSoftOne) {
   // Through the soft wall: the disc (radius 5) is wholly below the wall's bottom face, y = 42.
   EXPECT_LT(soft_y + 5.0, 42.0);
   // The wall took momentum: the projectile is much slower than it came.
-  EXPECT_GT(soft_vy, -0.6 * 8.0);
+  EXPECT_GT(soft_vy, -0.8 * 3.0);
   // The hard wall held it back more: it is higher and slower.
-  EXPECT_GT(hard_y, soft_y + 0.5);
-  EXPECT_GT(hard_vy, soft_vy + 0.05);
+  EXPECT_GT(hard_y, soft_y + 2.0);
+  EXPECT_GT(hard_vy, soft_vy + 0.2);
 }
 
 }  // namespace

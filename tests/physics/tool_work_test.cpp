@@ -170,5 +170,63 @@ lattice = { type = "random", density = 0.7, min_distance = 0.9 }
   EXPECT_NEAR(mean, 0.45, 0.45 * 0.03);
 }
 
+// thermostat.bodies: the rescaling acts on the listed bodies only. A projectile flying far from
+// the thermostatted slab keeps its velocity exactly; the slab is rescaled to the target, with
+// its own centre of mass (at rest) kept.
+TEST(Thermostat, RescalingOnlyTheListedBodiesLeavesAProjectileAlone) {
+  Scenario s = parse_scenario(R"(
+[simulation]
+dimension = 2
+seed = 6
+[[stage]]
+steps = 200
+thermostat = { temperature = 0.3, every = 5, bodies = ["slab"] }
+[box]
+hi = [100.0, 60.0]
+boundary = "open"
+[[species]]
+name = "a"
+[[body]]
+name = "slab"
+species = "a"
+temperature = 0.6
+shape = { type = "rectangle", lo = [0.0, 0.0], hi = [30.0, 20.0] }
+lattice = { type = "hex", spacing = 1.12 }
+[[body]]
+name = "projectile"
+species = "a"
+velocity = [1.5, 0.25]
+shape = { type = "disc", center = [60.0, 40.0], radius = 3.0 }
+lattice = { type = "hex", spacing = 1.12 }
+)",
+                              "bodies.toml", std::filesystem::temp_directory_path().string());
+  Model<2> model = build_model<2>(s);
+  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
+  sim.set_thermostat(0.3, 5, thermostat_groups(sim.system(), s.stages[0]));
+  sim.setup();
+  sim.run(200);
+  const auto v = sim.whole_step_velocities();
+  const auto& p = sim.system().particles;
+  Vec<2> drift{};
+  double slab_ke = 0.0;
+  int slab = 0;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    if (p.group[i] == 1) {
+      // A crystal disc in free flight: its particles vibrate, but the whole keeps its momentum.
+      drift[0] += v[0][i];
+      drift[1] += v[1][i];
+    } else {
+      slab_ke += 0.5 * (v[0][i] * v[0][i] + v[1][i] * v[1][i]);
+      ++slab;
+    }
+  }
+  const std::size_t disc = p.n_local() - static_cast<std::size_t>(slab);
+  EXPECT_NEAR(drift[0] / static_cast<double>(disc), 1.5, 1e-12);
+  EXPECT_NEAR(drift[1] / static_cast<double>(disc), 0.25, 1e-12);
+  // Just after a rescaling (step 200 is one), the slab's thermal energy is the target's
+  // (the rescaling acts on half-step velocities, the check on whole-step ones: a few %).
+  EXPECT_NEAR(2.0 * slab_ke / (2.0 * slab - 2.0), 0.3, 0.3 * 0.1);
+}
+
 }  // namespace
 }  // namespace macromd
