@@ -68,12 +68,12 @@ inline std::map<std::string, std::vector<double>> read_field_csv(const std::stri
   return columns;
 }
 
-// Runs `examples/<name>.toml` with the given extra arguments into `out` (2 threads). Fails the
-// test, with the program's output, if the run does not succeed.
+// Runs `examples/<name>.toml` with the given extra arguments into `out` (1 thread: ctest runs tests
+// side by side). Fails the test, with the program's output, if the run does not succeed.
 inline ExampleRun run_example(const std::string& name, const std::string& arguments,
                               const std::filesystem::path& out) {
   const std::string command =
-      fmt::format("OMP_NUM_THREADS=2 {} run {}/examples/{}.toml --out {} --force --quiet {} 2>&1",
+      fmt::format("OMP_NUM_THREADS=1 {} run {}/examples/{}.toml --out {} --force --quiet {} 2>&1",
                   MACROMD_BINARY, MACROMD_SOURCE_DIR, name, out.string(), arguments);
   std::string output;
   FILE* pipe = popen(command.c_str(), "r");
