@@ -10,8 +10,10 @@
 // Energies are reported per particle (divided by N), as LAMMPS does with `thermo_modify norm yes`.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "macromd/analysis/fragments.hpp"
 #include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
 
@@ -31,6 +33,8 @@ struct Thermo {
   std::int64_t lost = 0;
   std::int64_t neighbor_rebuilds = 0;
   std::vector<ToolAccount<D>> tools;  // filled by the thermo log from the engine's ledger
+  // Filled by the thermo log when the run counts fragments ([output] fragments = true).
+  std::optional<FragmentCount> fragments;
 };
 
 // `velocity` are the whole-step velocities of the owned particles; per-particle energies and

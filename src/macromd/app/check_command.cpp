@@ -67,6 +67,7 @@ int check_scenario(const Scenario& scenario) {
 
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
   prepare_from_scenario(sim, scenario);
+  enable_damage_tracking(sim, scenario);
   const std::size_t bytes = engine_bytes(sim);
   fmt::print("memory: {:.1f} MB in the engine ({} ghosts, {} neighbour slots per particle)\n",
              bytes / 1e6, sim.system().particles.n_ghost(), sim.neighbors().stride());

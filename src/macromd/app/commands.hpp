@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "macromd/scenario/scenario.hpp"
+
 namespace macromd {
 
 struct CommonOptions {
@@ -20,6 +22,9 @@ struct RunOptions : CommonOptions {
 };
 
 int run_command(const RunOptions& options);
+// The body of `run` for a scenario already read (options.scenario and .sets are not looked at):
+// what `sweep` calls once per value.
+int run_loaded_scenario(const Scenario& scenario, const RunOptions& options);
 int check_command(const CommonOptions& options);
 int init_command(const CommonOptions& options, const std::string& out_file);
 

@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/compare_command.hpp"
+#include "macromd/app/sweep_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/lennard_jones.hpp"
@@ -75,6 +77,42 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "print nothing but errors");
   init_cmd->add_option("--out", init_out, "output file (.extxyz)")->required();
 
+  CompareOptions compare;
+  double compare_time = 0.0;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "L1/L2/Linf differences of two runs' fields on a common scaled grid");
+  compare_cmd->add_option("run_a", compare.run_a, "first run directory")->required();
+  compare_cmd->add_option("run_b", compare.run_b, "second run directory")->required();
+  compare_cmd->add_option("--field", compare.fields, "compare only this field (repeatable)");
+  CLI::Option* time_opt = compare_cmd->add_option(
+      "--time", compare_time, "use each run's window nearest this time (default: the last)");
+  compare_cmd->add_option("--name", compare.name, "field output name (default: fields)");
+  compare_cmd->add_option("--csv", compare.csv, "also write the table to this CSV file");
+
+  SweepOptions sweep;
+  sweep.command_line = command_line;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "run a scenario over a list of values and tabulate the field convergence");
+  sweep_cmd->add_option("scenario", sweep.scenario, "scenario file (TOML, see docs/scenario.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep_cmd
+      ->add_option("--set-list", sweep.set_lists,
+                   "key=v1,v2,... one run per value; several lists are zipped (repeatable)")
+      ->required()
+      ->take_all()
+      ->allow_extra_args(false);
+  sweep_cmd->add_option("--set", sweep.sets, "override a scenario key for every run (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  sweep_cmd->add_option("--replicas", sweep.replicas,
+                        "K runs per value with seeds seed, seed+1, ... (mean and std maps)");
+  sweep_cmd->add_option("--out", sweep.out, "sweep directory (default runs/<name>-sweep)");
+  sweep_cmd->add_option("--name", sweep.name, "field output compared (default: fields)");
+  sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  sweep_cmd->add_flag("--force", sweep.force, "replace an existing sweep directory");
+
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
@@ -89,6 +127,11 @@ int main(int argc, char** argv) {
     if (*check_cmd) return check_command(check);
     if (*init_cmd) return init_command(init, init_out);
     if (*demo) return run_demo(cells, steps, interval);
+    if (*compare_cmd) {
+      if (*time_opt) compare.time = compare_time;
+      return compare_command(compare);
+    }
+    if (*sweep_cmd) return sweep_command(sweep);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

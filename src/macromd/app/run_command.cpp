@@ -32,6 +32,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
   prepare_from_scenario(sim,
                         scenario);  // the last input checks: nothing is written before they pass
+  enable_damage_tracking(sim, scenario);
 
   const std::string dir = options.out.empty()
                               ? (std::filesystem::path("runs") / scenario.simulation.name).string()
@@ -132,9 +133,12 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
 
 }  // namespace
 
-int run_command(const RunOptions& options) {
-  const Scenario scenario = load_with_overrides(options);
+int run_loaded_scenario(const Scenario& scenario, const RunOptions& options) {
   return with_dimension(scenario, [&]<int D>() { return run_scenario<D>(scenario, options); });
+}
+
+int run_command(const RunOptions& options) {
+  return run_loaded_scenario(load_with_overrides(options), options);
 }
 
 }  // namespace macromd

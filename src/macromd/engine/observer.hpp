@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "macromd/analysis/damage.hpp"
 #include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
 
@@ -18,6 +19,8 @@ struct StepInfo {
   std::int64_t neighbor_rebuilds = 0;
   std::int64_t last_step = 0;            // the step the current run will end on
   const ToolLedger<D>* tools = nullptr;  // force, work and travel of tools and fixed groups
+  // Coordination, damage and fragments at this step, when the run tracks them (else null).
+  const DamageTracker<D>* damage = nullptr;
 };
 
 template <int D>

@@ -117,6 +117,10 @@ template <int D>
 void Simulation<D>::notify(std::int64_t last_step, bool with_state) {
   if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
   StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step, &tools_};
+  if (damage_) {
+    damage_->update(system_);
+    info.damage = &*damage_;
+  }
   for (const auto& o : observers_)
     if (o->due(system_.step)) o->observe(system_, info);
 }
@@ -170,6 +174,12 @@ void Simulation<D>::set_thermostat(double temperature, std::int64_t every) {
 template <int D>
 void Simulation<D>::set_tools_move(bool move) {
   for (auto& g : system_.groups) g.moving = move;
+}
+
+template <int D>
+void Simulation<D>::track_damage(double factor, bool fragments) {
+  validate_contact_distance(system_.box, system_.pairs, factor);
+  damage_.emplace(factor, fragments);
 }
 
 template <int D>

@@ -3,6 +3,7 @@
 // executed (neighbour list, leap-frog) and who watches (observers). The main loop reads like
 // the algorithm of the paper, section 4.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ class Simulation {
   // steps (every = 0 switches it off); tools_move holds kinematic groups still when false.
   void set_thermostat(double temperature, std::int64_t every);
   void set_tools_move(bool move);
+  // Tracks contacts (coordination, damage, and fragments if asked) at every step an observer
+  // is due, with contacts closer than `factor` pair sigma; observers find it in StepInfo.
+  void track_damage(double factor, bool fragments);
 
   [[nodiscard]] const System<D>& system() const { return system_; }
   [[nodiscard]] System<D>& mutable_system() { return system_; }
@@ -72,6 +76,7 @@ class Simulation {
   LeapFrog<D> integrator_;
   ToolLedger<D> tools_;
   std::vector<std::unique_ptr<Observer<D>>> observers_;
+  std::optional<DamageTracker<D>> damage_;
   std::array<std::vector<double>, D> velocity_scratch_;
   bool prepared_ = false;
   bool ready_ = false;

@@ -25,7 +25,7 @@ ThermoLog<D>::~ThermoLog() {
 }
 
 template <int D>
-std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools) {
+std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools, bool fragments) {
   std::string h =
       "step,time,n_particles,temperature,kinetic_energy,potential_energy,total_energy,pressure";
   for (int d = 0; d < D; ++d) h += fmt::format(",momentum_{}", kAxisName[d]);
@@ -35,6 +35,7 @@ std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools) {
     for (int d = 0; d < D; ++d) h += fmt::format(",{}force_{}", prefix, kAxisName[d]);
     if (a.kinematic) h += fmt::format(",{0}work,{0}travel,{0}penetration", prefix);
   }
+  if (fragments) h += ",fragments,largest_fragment";
   return h;
 }
 
@@ -49,6 +50,7 @@ std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
     for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", a.force[d]);
     if (a.kinematic) r += fmt::format(",{:.15g},{:.15g},{:.15g}", a.work, a.travel, a.penetration);
   }
+  if (t.fragments) r += fmt::format(",{},{}", t.fragments->fragments, t.fragments->largest);
   return r;
 }
 
@@ -57,10 +59,11 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   Thermo<D> t = measure_thermo(system, *info.velocity);
   t.neighbor_rebuilds = info.neighbor_rebuilds;
   if (info.tools) t.tools = info.tools->accounts();
+  if (info.damage && info.damage->counts_fragments()) t.fragments = info.damage->fragments();
   history_.push_back(t);
   if (csv_ && !header_written_) {
     // The tool columns are known only once the engine has opened its ledger.
-    std::fputs((csv_header(t.tools) + "\n").c_str(), csv_);
+    std::fputs((csv_header(t.tools, t.fragments.has_value()) + "\n").c_str(), csv_);
     header_written_ = true;
   }
   if (csv_) {

@@ -7,6 +7,7 @@
 //   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds,
 //   then per tool  tool.<name>.force_x, .force_y[, .force_z], .work, .travel, .penetration
 //   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
+//   and, when the run counts fragments, fragments, largest_fragment  (analysis/damage.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
 #include <cstdio>
@@ -32,7 +33,8 @@ class ThermoLog final : public Observer<D> {
   [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
   // Printed before each table line (e.g. to clear a live progress line).
   void set_table_line_prefix(std::string prefix) { line_prefix_ = std::move(prefix); }
-  [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools);
+  [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools,
+                                              bool fragments = false);
   [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
 
  private:

@@ -19,7 +19,7 @@ struct NamedQuantity {
   TrajectoryQuantity quantity;
 };
 
-constexpr std::array<NamedQuantity, 10> kQuantities = {{
+constexpr std::array<NamedQuantity, 12> kQuantities = {{
     {"id", TrajectoryQuantity::kId},
     {"species", TrajectoryQuantity::kSpecies},
     {"group", TrajectoryQuantity::kGroup},
@@ -30,6 +30,8 @@ constexpr std::array<NamedQuantity, 10> kQuantities = {{
     {"potential_energy", TrajectoryQuantity::kPotentialEnergy},
     {"speed", TrajectoryQuantity::kSpeed},
     {"virial", TrajectoryQuantity::kVirial},
+    {"coordination", TrajectoryQuantity::kCoordination},
+    {"damage", TrajectoryQuantity::kDamage},
 }};
 
 [[nodiscard]] std::string known_names() {
@@ -77,15 +79,19 @@ bool needs_state(std::span<const TrajectoryQuantity> quantities) {
                      [](TrajectoryQuantity q) { return needs_state(q); });
 }
 
+bool needs_contacts(TrajectoryQuantity q) {
+  return q == TrajectoryQuantity::kCoordination || q == TrajectoryQuantity::kDamage;
+}
+
+bool needs_contacts(std::span<const TrajectoryQuantity> quantities) {
+  return std::any_of(quantities.begin(), quantities.end(),
+                     [](TrajectoryQuantity q) { return needs_contacts(q); });
+}
+
 std::vector<TrajectoryQuantity> parse_trajectory_columns(const std::vector<std::string>& names,
                                                          const Origin& origin) {
   std::vector<TrajectoryQuantity> out;
   for (const std::string& name : names) {
-    if (name == "coordination")
-      throw InputError(
-          "trajectory column 'coordination' needs the fields issue's neighbour analysis; not "
-          "available yet",
-          origin.of("columns"), fmt::format("leave it out; available columns: {}", known_names()));
     const auto it = std::find_if(kQuantities.begin(), kQuantities.end(),
                                  [&](const NamedQuantity& q) { return q.name == name; });
     if (it == kQuantities.end())
@@ -155,6 +161,10 @@ TrajectoryFrame<D> gather_frame(const System<D>& system, const StepInfo<D>& info
     if (!complete)
       throw std::logic_error("trajectory: whole-step velocities missing on a tallied step");
   }
+  // Contacts are found by the engine on due steps when a run tracks them.
+  const DamageTracker<D>* damage = info.damage;
+  if (needs_contacts(quantities) && (damage == nullptr || damage->step() != system.step))
+    throw std::logic_error("trajectory: coordination or damage asked for, but not tracked");
   const auto vel = [&](int d, std::size_t i) { return (*velocity)[d][i]; };
   const auto speed2 = [&](std::size_t i) {
     double s = 0.0;
@@ -203,6 +213,12 @@ TrajectoryFrame<D> gather_frame(const System<D>& system, const StepInfo<D>& info
           break;
         case TrajectoryQuantity::kSpeed:
           c.real.push_back(std::sqrt(speed2(i)));
+          break;
+        case TrajectoryQuantity::kCoordination:
+          c.real.push_back(damage->coordination()[i]);
+          break;
+        case TrajectoryQuantity::kDamage:
+          c.real.push_back(damage->damage()[i]);
           break;
         default:  // virial
           for (int k = 0; k < kSymComponents<D>; ++k) c.real.push_back(p.virial[k][i]);

@@ -19,8 +19,11 @@
 //   speed            |v|
 //   virial           sum over the particle's pairs of r_ij (x) f_ij / 2, energy units,
 //                    kSymComponents<D> reals: 2D xx yy xy; 3D xx yy zz xy xz yz
-// `coordination` is a scenario column too, but it needs the neighbour analysis of the fields
-// issue, which observers cannot see yet: asking for it is an InputError.
+//   coordination     number of contacts (neighbours closer than the contact distance, 1.5 pair
+//                    sigma by default; analysis/damage.hpp), as a real
+//   damage           fraction of its initial contacts the particle has lost, 0 ... 1
+// coordination and damage come from the engine's DamageTracker (StepInfo::damage), which the
+// run switches on when a trajectory asks for them.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -45,6 +48,8 @@ enum class TrajectoryQuantity {
   kPotentialEnergy,
   kSpeed,
   kVirial,
+  kCoordination,
+  kDamage,
 };
 
 // The scenario's name of a quantity ("kinetic_energy").
@@ -62,10 +67,13 @@ template <int D>
 // energies, virials); positions, forces, ids, species and groups are always valid.
 [[nodiscard]] bool needs_state(TrajectoryQuantity q);
 [[nodiscard]] bool needs_state(std::span<const TrajectoryQuantity> quantities);
+// Whether a quantity comes from the contact analysis (coordination, damage): the run must
+// track damage (Simulation::track_damage) for a writer of it.
+[[nodiscard]] bool needs_contacts(TrajectoryQuantity q);
+[[nodiscard]] bool needs_contacts(std::span<const TrajectoryQuantity> quantities);
 
 // The quantities named by a trajectory's `columns`, in the given order. Throws InputError at
-// origin.of("columns") on a name that is not a column, a name given twice, or `coordination`
-// (not available to observers yet).
+// origin.of("columns") on a name that is not a column or a name given twice.
 [[nodiscard]] std::vector<TrajectoryQuantity> parse_trajectory_columns(
     const std::vector<std::string>& names, const Origin& origin);
 

@@ -58,12 +58,13 @@ const Names kLatticeTypes = {"hex", "square", "fcc", "bcc", "sc", "random"};
 const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance", "origin"};
 const Names kImportFormats = {"lammps-data", "extxyz"};
 const Names kImportKeys = {"format", "file", "species_map", "velocities"};
-const Names kOutputKeys = {"thermo", "trajectory", "image", "field"};
+const Names kOutputKeys = {"thermo", "trajectory",       "image",
+                           "field",  "contact_distance", "fragments"};
 const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md"};
 const Names kTrajectoryKeys = {"format", "every", "columns"};
 const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
                                   "velocity", "force",   "kinetic_energy", "potential_energy",
-                                  "speed",    "virial",  "coordination"};
+                                  "speed",    "virial",  "coordination",   "damage"};
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
 const Names kImageFormats = {"png"};
 const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
@@ -688,6 +689,8 @@ class Validator {
     out.thermo = r.integer("thermo").value_or(out.thermo);
     r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
             "0 logs only the first and last step");
+    out.contact_distance = positive(r, "contact_distance", out.contact_distance);
+    out.fragments = r.boolean("fragments").value_or(out.fragments);
     for (const auto& t : r.tables("trajectory")) {
       OutputSpec spec = read_output_spec(t, kTrajectoryKeys, kTrajectoryFormats, "trajectory");
       spec.columns =

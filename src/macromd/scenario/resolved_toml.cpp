@@ -166,6 +166,8 @@ std::string to_resolved_toml(const Scenario& s) {
   }
 
   out += fmt::format("\n[output]\nthermo = {}\n", s.output.thermo);
+  out += fmt::format("contact_distance = {}\nfragments = {}\n",
+                     toml_float(s.output.contact_distance), s.output.fragments);
   append_outputs(out, "trajectory", "columns", s.output.trajectories, false);
   append_outputs(out, "image", "color_by", s.output.images, true);
   append_outputs(out, "field", "fields", s.output.fields, false);

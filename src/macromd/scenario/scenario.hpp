@@ -166,6 +166,10 @@ struct OutputSection {
   std::vector<OutputSpec> trajectories;
   std::vector<OutputSpec> fields;
   std::vector<OutputSpec> images;
+  // Contacts (analysis/damage.hpp): pairs closer than contact_distance pair sigma; fragments
+  // adds the fragment count and the largest fragment to every thermo line.
+  double contact_distance = 1.5;
+  bool fragments = false;
   Origin origin;
 };
 

@@ -1,0 +1,66 @@
+#include "macromd/analysis/damage.hpp"
+
+#include <algorithm>
+
+namespace macromd {
+
+template <int D>
+void DamageTracker<D>::update(const System<D>& system) {
+  const Particles<D>& p = system.particles;
+  const std::size_t n = p.n_local();
+  contacts_ = find_contacts(system, factor_);
+  step_ = system.step;
+
+  // Partner ids of each particle now, sorted, so that initial and current rows intersect by a
+  // merge.
+  std::vector<std::int64_t> ids;
+  const auto current_ids = [&](std::size_t i) {
+    ids.clear();
+    for (const std::uint32_t j : contacts_.of(i)) ids.push_back(p.id[j]);
+    std::sort(ids.begin(), ids.end());
+  };
+
+  if (!recorded_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      current_ids(i);
+      initial_row_.emplace(p.id[i], initial_start_.size() - 1);
+      initial_ids_.insert(initial_ids_.end(), ids.begin(), ids.end());
+      initial_start_.push_back(initial_ids_.size());
+    }
+    recorded_ = true;
+  }
+
+  coordination_.assign(n, 0.0);
+  damage_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    coordination_[i] = contacts_.count(i);
+    const auto row = initial_row_.find(p.id[i]);
+    if (row == initial_row_.end()) continue;  // a particle that was not there at the start
+    const auto first =
+        initial_ids_.begin() + static_cast<std::ptrdiff_t>(initial_start_[row->second]);
+    const auto last =
+        initial_ids_.begin() + static_cast<std::ptrdiff_t>(initial_start_[row->second + 1]);
+    const auto initial = static_cast<std::size_t>(last - first);
+    if (initial == 0) continue;
+    current_ids(i);
+    std::size_t kept = 0;
+    auto a = first;
+    auto b = ids.begin();
+    while (a != last && b != ids.end()) {
+      if (*a < *b) {
+        ++a;
+      } else if (*b < *a) {
+        ++b;
+      } else {
+        ++kept, ++a, ++b;
+      }
+    }
+    damage_[i] = 1.0 - static_cast<double>(kept) / static_cast<double>(initial);
+  }
+  if (count_fragments_) fragments_ = count_fragments(contacts_);
+}
+
+template class DamageTracker<2>;
+template class DamageTracker<3>;
+
+}  // namespace macromd

@@ -1,0 +1,21 @@
+#pragma once
+// Mean and standard deviation, cell by cell, of the same field window over K replica runs
+// (different seeds): the run-to-run fluctuation the paper shows in Fig. 3, as a map.
+//   mean = sum v_k / K,   std = sqrt(sum (v_k - mean)^2 / (K - 1))   (the sample deviation)
+// A cell is valid in the result only if it is valid in every replica; its `samples` is the sum.
+#include <span>
+
+#include "macromd/io/field_csv.hpp"
+
+namespace macromd {
+
+struct FieldSpread {
+  FieldGrid mean;
+  FieldGrid std;
+};
+
+// Throws InputError unless there are at least two replicas with the same dimension, box and
+// cells; the fields are those of the first replica that every replica has.
+[[nodiscard]] FieldSpread field_spread(std::span<const FieldGrid> replicas);
+
+}  // namespace macromd
