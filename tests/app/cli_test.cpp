@@ -230,8 +230,7 @@ TEST_F(Cli, ImageOutputsOfTheScenarioAreRendered) {
 
 TEST_F(Cli, UnavailableOutputsAreRefusedBeforeAnythingIsWritten) {
   const fs::path out = dir_ / "never";
-  for (const char* set : {"'output.trajectory=[{format=\"h5md\", every=10}]'",
-                          "'output.trajectory=[{every=10, columns=[\"coordination\"]}]'"}) {
+  for (const char* set : {"'output.trajectory=[{format=\"h5md\", every=10}]'"}) {
     const Result r =
         macromd("run " + scenario_ + " --out " + out.string() + " --set " + std::string(set));
     EXPECT_EQ(r.status, 2) << set << "\n" << r.output;

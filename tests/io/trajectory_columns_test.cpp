@@ -35,7 +35,7 @@ void expect_at(const InputError& e, int line, int column) {
   EXPECT_EQ(e.where().column, column);
 }
 
-TEST(TrajectoryColumns, ParsesEveryScenarioColumnButCoordinationInOrder) {
+TEST(TrajectoryColumns, ParsesEveryScenarioColumnInOrder) {
   const std::vector<TrajectoryQuantity> q =
       parse_trajectory_columns({"virial", "id", "species", "group", "position", "velocity", "force",
                                 "kinetic_energy", "potential_energy", "speed"},
@@ -52,16 +52,31 @@ TEST(TrajectoryColumns, ParsesEveryScenarioColumnButCoordinationInOrder) {
   EXPECT_EQ(column_width<3>(TrajectoryQuantity::kSpeed), 1);
 }
 
-TEST(TrajectoryColumns, CoordinationIsAnInputErrorAtTheColumnsKey) {
-  try {
-    (void)parse_trajectory_columns({"id", "coordination"}, origin_with_keys());
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "trajectory column 'coordination' needs the fields issue's neighbour analysis; "
-                 "not available yet");
-    expect_at(e, 33, 11);
-  }
+TEST(TrajectoryColumns, CoordinationAndDamageComeFromTheDamageTrackerInIdOrder) {
+  using Q = TrajectoryQuantity;
+  const std::vector<Q> q = parse_trajectory_columns({"id", "coordination", "damage"}, {});
+  ASSERT_EQ(q, (std::vector<Q>{Q::kId, Q::kCoordination, Q::kDamage}));
+  EXPECT_TRUE(needs_contacts(q));
+  EXPECT_FALSE(needs_state(q));
+  // Ids 30, 10, 20 stored in that order; 10 and 20 are 1 sigma apart, 30 is far from both.
+  System<2> s;
+  s.box.hi = {10.0, 10.0};
+  s.box.boundary = {Boundary::kReflecting, Boundary::kReflecting};
+  s.pairs = PairTable({Species{"a"}});
+  s.particles.add({{8.0, 8.0}}, {{0, 0}}, 0, 30);
+  s.particles.add({{1.0, 1.0}}, {{0, 0}}, 0, 10);
+  s.particles.add({{2.0, 1.0}}, {{0, 0}}, 0, 20);
+  StepInfo<2> info;
+  EXPECT_THROW((void)gather_frame(s, info, q), std::logic_error);  // not tracked
+  DamageTracker<2> tracker;
+  tracker.update(s);
+  s.particles.x[0][2] = 4.0;  // id 20 moves away from id 10: both lose their only contact
+  s.step = 10;
+  tracker.update(s);
+  info.damage = &tracker;
+  const TrajectoryFrame<2> f = gather_frame(s, info, q);
+  EXPECT_EQ(f.find(Q::kCoordination)->real, (std::vector<double>{0, 0, 0}));
+  EXPECT_EQ(f.find(Q::kDamage)->real, (std::vector<double>{1, 1, 0}));
 }
 
 TEST(TrajectoryColumns, UnknownAndRepeatedColumnsAreInputErrors) {
@@ -212,15 +227,10 @@ TEST(TrajectoryFactory, H5mdIsNotAvailableYetAtTheFormatKey) {
   EXPECT_TRUE(fs::is_empty(dir.str())) << "a refused spec must not create files";
 }
 
-TEST(TrajectoryFactory, CoordinationColumnIsRefusedBeforeAnyFileIsCreated) {
+TEST(TrajectoryFactory, CoordinationColumnIsAccepted) {
   TempDir dir;
-  try {
-    (void)make_trajectory_writer<2>(spec("lammps-dump", {"id", "coordination"}), dir.str());
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    expect_at(e, 33, 11);
-  }
-  EXPECT_TRUE(fs::is_empty(dir.str()));
+  EXPECT_NO_THROW(
+      (void)make_trajectory_writer<2>(spec("lammps-dump", {"id", "coordination"}), dir.str()));
 }
 
 TEST(TrajectoryFactory, BadOptionsAreInputErrorsAtTheirKeys) {

@@ -172,6 +172,8 @@ TEST(ParseScenario, CompleteScenarioHasEveryValueAsWritten) {
   EXPECT_EQ(s.drag[0].select.bodies, (Names{"slab"}));
 
   EXPECT_EQ(s.output.thermo, 50);
+  EXPECT_EQ(s.output.contact_distance, 1.4);
+  EXPECT_TRUE(s.output.fragments);
   ASSERT_EQ(s.output.trajectories.size(), 2u);
   EXPECT_EQ(s.output.trajectories[0].format, "lammps-dump");
   EXPECT_EQ(s.output.trajectories[0].every, 500);
@@ -234,6 +236,8 @@ TEST(ParseScenario, OmittedKeysTakeTheirDefaults) {
   EXPECT_TRUE(s.gravity.empty());
   EXPECT_TRUE(s.drag.empty());
   EXPECT_EQ(s.output.thermo, 100);
+  EXPECT_EQ(s.output.contact_distance, 1.5);
+  EXPECT_FALSE(s.output.fragments);
   EXPECT_TRUE(s.output.trajectories.empty());
   EXPECT_TRUE(s.output.images.empty());
   EXPECT_TRUE(s.output.fields.empty());
