@@ -9,7 +9,7 @@
 
 #include "macromd/analysis/field_statistics.hpp"
 #include "macromd/core/error.hpp"
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 #include "support/field_grids.hpp"
 #include "support/temp_dir.hpp"
 
@@ -24,11 +24,11 @@ const testing::FieldFunction kWavy = [](const std::vector<double>& r) {
 
 TEST(FieldCsv, RoundTripsEveryValueAndTheMetadata) {
   testing::TempDir dir;
-  const FieldGrid g = make_field_grid({0, 0}, {50, 40}, {25, 20}, {{"number_density", kWavy}}, 1000,
+  const FieldData g = make_field_grid({0, 0}, {50, 40}, {25, 20}, {{"number_density", kWavy}}, 1000,
                                       5.0, [](const auto& r) { return r[0] < 2; });
   const std::string path = testing::write_window(dir.path(), g);
   EXPECT_EQ(std::filesystem::path(path).filename(), "window_000001000.csv");
-  const FieldGrid back = read_field_csv(path);
+  const FieldData back = read_field_csv(path);
   EXPECT_EQ(back.dimension, 2);
   EXPECT_EQ(back.step, 1000);
   EXPECT_EQ(back.time, 5.0);
@@ -56,7 +56,7 @@ TEST(FieldCsv, LooksColumnsUpByNameWhateverTheirOrder) {
                          "# cell_size = 1 1\n# min_samples = 0\n"
                          "temperature,valid,x,samples,y,extra\n"
                          "0.5,1,0.5,3,0.5,7\n0.25,1,1.5,3,0.5,8\n";
-  const FieldGrid g = read_field_csv(path);
+  const FieldData g = read_field_csv(path);
   EXPECT_EQ(g.column("temperature"), (std::vector<double>{0.5, 0.25}));
   EXPECT_EQ(g.field_names(), (std::vector<std::string>{"temperature", "extra"}));
 }
@@ -85,7 +85,7 @@ TEST(FieldCsv, MalformedFilesAreInputErrorsAtTheirLine) {
 }
 
 TEST(FieldCompare, AGridAgainstItselfIsExactlyZero) {
-  const FieldGrid g = make_field_grid({0, 0}, {50, 40}, {25, 20},
+  const FieldData g = make_field_grid({0, 0}, {50, 40}, {25, 20},
                                       {{"number_density", kWavy}, {"temperature", kWavy}}, 100, 0.5,
                                       [](const auto& r) { return r[1] > 35; });
   for (const FieldDifference& d : compare_fields(g, g)) {
@@ -98,8 +98,8 @@ TEST(FieldCompare, AGridAgainstItselfIsExactlyZero) {
 
 TEST(FieldCompare, AFieldShiftedByAConstantDiffersByThatConstant) {
   const double c = 0.125;
-  const FieldGrid a = make_field_grid({0, 0}, {50, 40}, {25, 20}, {{"temperature", kWavy}});
-  const FieldGrid b = make_field_grid(
+  const FieldData a = make_field_grid({0, 0}, {50, 40}, {25, 20}, {{"temperature", kWavy}});
+  const FieldData b = make_field_grid(
       {0, 0}, {50, 40}, {25, 20}, {{"temperature", [&](const auto& r) { return kWavy(r) + c; }}});
   const FieldDifference d = compare_fields(a, b).at(0);
   EXPECT_NEAR(d.l1, c, 1e-15);
@@ -113,10 +113,10 @@ TEST(FieldCompare, LinearRampsOnDifferentGridsAndBoxesMeetInScaledCoordinates) {
   // In scaled coordinates s both are ramps: a = 2 s_x + s_y, b = 2 s_x + 3 s_y + 0.5. Linear
   // interpolation is exact for a ramp and the coarse centres lie inside the fine ones, so on
   // the coarse centres (s_y = (j + 1/2) / 6) the difference is |2 s_y + 0.5|.
-  const FieldGrid a =
+  const FieldData a =
       make_field_grid({0, 0}, {100, 60}, {40, 30},
                       {{"velocity_x", [](const auto& r) { return 2 * r[0] / 100 + r[1] / 60; }}});
-  const FieldGrid b = make_field_grid(
+  const FieldData b = make_field_grid(
       {0, 0}, {50, 30}, {10, 6},
       {{"velocity_x", [](const auto& r) { return 2 * r[0] / 50 + 3 * r[1] / 30 + 0.5; }}});
   EXPECT_EQ(coarser_grid(a, b), 1);
@@ -137,17 +137,17 @@ TEST(FieldCompare, LinearRampsOnDifferentGridsAndBoxesMeetInScaledCoordinates) {
 }
 
 TEST(FieldCompare, CellsInvalidInEitherRunAreLeftOut) {
-  const FieldGrid a = make_field_grid({0, 0}, {10, 10}, {10, 10}, {{"pressure", kWavy}}, 1, 1,
+  const FieldData a = make_field_grid({0, 0}, {10, 10}, {10, 10}, {{"pressure", kWavy}}, 1, 1,
                                       [](const auto& r) { return r[0] < 5; });
-  const FieldGrid b = make_field_grid({0, 0}, {10, 10}, {5, 5}, {{"pressure", kWavy}});
+  const FieldData b = make_field_grid({0, 0}, {10, 10}, {5, 5}, {{"pressure", kWavy}});
   // Coarse centres at x = 1, 3, 5, 7, 9: x = 1 and 3 interpolate invalid fine cells, and x = 5
   // lies between the fine centres 4.5 (invalid) and 5.5.
   EXPECT_EQ(compare_fields(a, b).at(0).cells, 2u * 5u);
 }
 
 TEST(FieldCompare, DifferentDimensionsAndMissingFieldsAreRefused) {
-  const FieldGrid a = make_field_grid({0, 0}, {10, 10}, {5, 5}, {{"pressure", kWavy}});
-  const FieldGrid b = make_field_grid({0, 0, 0}, {10, 10, 10}, {5, 5, 5}, {{"pressure", kWavy}});
+  const FieldData a = make_field_grid({0, 0}, {10, 10}, {5, 5}, {{"pressure", kWavy}});
+  const FieldData b = make_field_grid({0, 0, 0}, {10, 10, 10}, {5, 5, 5}, {{"pressure", kWavy}});
   try {
     (void)compare_fields(a, b);
     FAIL();
@@ -158,15 +158,15 @@ TEST(FieldCompare, DifferentDimensionsAndMissingFieldsAreRefused) {
 }
 
 TEST(FieldSpread, IdenticalReplicasHaveZeroSpreadAndDifferentOnesTheSampleDeviation) {
-  const FieldGrid g = make_field_grid({0, 0}, {10, 10}, {5, 5}, {{"temperature", kWavy}});
-  const FieldSpread same = field_spread(std::vector<FieldGrid>{g, g, g});
+  const FieldData g = make_field_grid({0, 0}, {10, 10}, {5, 5}, {{"temperature", kWavy}});
+  const FieldSpread same = field_spread(std::vector<FieldData>{g, g, g});
   for (std::size_t k = 0; k < g.cell_count(); ++k) {
     EXPECT_EQ(same.std.column("temperature")[k], 0.0);
     EXPECT_EQ(same.mean.column("temperature")[k], g.column("temperature")[k]);
   }
   EXPECT_EQ(same.mean.column("samples")[0], 30.0);
   // Values 1, 2, 4 in every cell: mean 7/3, sample deviation sqrt(7/3).
-  std::vector<FieldGrid> three;
+  std::vector<FieldData> three;
   for (const double v : {1.0, 2.0, 4.0})
     three.push_back(make_field_grid({0, 0}, {10, 10}, {5, 5},
                                     {{"temperature", [v](const auto&) { return v; }}}));

@@ -11,7 +11,7 @@
 
 #include "macromd/app/sweep_command.hpp"
 #include "macromd/core/error.hpp"
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 #include "support/field_grids.hpp"
 #include "support/run_binary.hpp"
 #include "support/temp_dir.hpp"
@@ -27,7 +27,7 @@ const testing::FieldFunction kWavy = [](const std::vector<double>& r) {
   return 0.8 + 0.1 * std::sin(r[0]) * std::cos(0.5 * r[1]);
 };
 
-FieldGrid wavy(double offset, std::int64_t step = 100, double time = 0.5) {
+FieldData wavy(double offset, std::int64_t step = 100, double time = 0.5) {
   return make_field_grid({0, 0}, {40, 20}, {20, 10},
                          {{"number_density", kWavy},
                           {"temperature", [offset](const auto& r) { return kWavy(r) + offset; }}},
@@ -148,9 +148,9 @@ TEST(SweepCommand, ReplicaSpreadIsZeroForIdenticalReplicasAndNotOtherwise) {
                             wavy(i == 0 ? 0.0 : 0.1 * k));
   }
   (void)write_sweep_results(dir.str(), values, {"a", "b"}, {0, 1}, 3, "fields", "value");
-  const FieldGrid same = read_field_csv(values[0] + "/fields/std/window_000000100.csv");
-  const FieldGrid differ = read_field_csv(values[1] + "/fields/std/window_000000100.csv");
-  const FieldGrid mean = read_field_csv(values[1] + "/fields/mean/window_000000100.csv");
+  const FieldData same = read_field_csv(values[0] + "/fields/std/window_000000100.csv");
+  const FieldData differ = read_field_csv(values[1] + "/fields/std/window_000000100.csv");
+  const FieldData mean = read_field_csv(values[1] + "/fields/mean/window_000000100.csv");
   for (std::size_t k = 0; k < same.cell_count(); ++k) {
     EXPECT_EQ(same.column("temperature")[k], 0.0);
     EXPECT_NEAR(differ.column("temperature")[k], 0.1, 1e-12);  // offsets 0, 0.1, 0.2

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "macromd/io/atomic_file.hpp"
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 
 namespace macromd::testing {
 
@@ -15,11 +15,11 @@ using FieldFunction = std::function<double(const std::vector<double>&)>;
 
 // A grid over [lo, hi] with `cells` per axis and one column per named function; cells for which
 // `invalid` returns true are marked invalid and their values nan.
-inline FieldGrid make_field_grid(
+inline FieldData make_field_grid(
     std::vector<double> lo, std::vector<double> hi, std::vector<int> cells,
     const std::vector<std::pair<std::string, FieldFunction>>& fields, std::int64_t step = 100,
     double time = 0.5, const std::function<bool(const std::vector<double>&)>& invalid = {}) {
-  FieldGrid g;
+  FieldData g;
   g.dimension = static_cast<int>(cells.size());
   g.step = step;
   g.time = time;
@@ -55,12 +55,12 @@ inline FieldGrid make_field_grid(
 }
 
 // Writes `grid` as window <step> of field output `name` of run directory `run`.
-inline std::string write_window(const std::filesystem::path& run, const FieldGrid& grid,
+inline std::string write_window(const std::filesystem::path& run, const FieldData& grid,
                                 const std::string& name = "fields") {
   const std::filesystem::path folder = run / "fields" / name;
   std::filesystem::create_directories(folder);
   const std::string path = (folder / field_window_file_name(grid.step)).string();
-  write_file_atomically(path, field_csv_text(grid));
+  write_file_atomically(path, format_field_data_csv(grid));
   return path;
 }
 

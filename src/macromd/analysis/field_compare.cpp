@@ -52,12 +52,12 @@ struct Bracket {
 
 }  // namespace
 
-int coarser_grid(const FieldGrid& a, const FieldGrid& b) {
+int coarser_grid(const FieldData& a, const FieldData& b) {
   return b.cell_count() < a.cell_count() ? 1 : 0;
 }
 
-std::vector<double> resample(const FieldGrid& from, const std::string& name,
-                             const FieldGrid& onto) {
+std::vector<double> resample(const FieldData& from, const std::string& name,
+                             const FieldData& onto) {
   const std::vector<double>& values = from.column(name);
   const int dim = from.dimension;
   std::vector<double> out(onto.cell_count(), std::nan(""));
@@ -89,7 +89,7 @@ std::vector<double> resample(const FieldGrid& from, const std::string& name,
   return out;
 }
 
-std::vector<FieldDifference> compare_fields(const FieldGrid& a, const FieldGrid& b,
+std::vector<FieldDifference> compare_fields(const FieldData& a, const FieldData& b,
                                             std::vector<std::string> fields) {
   if (a.dimension != b.dimension)
     throw InputError(fmt::format("cannot compare a {}D field ({}) with a {}D one ({})", a.dimension,
@@ -102,7 +102,7 @@ std::vector<FieldDifference> compare_fields(const FieldGrid& a, const FieldGrid&
       throw InputError(fmt::format("{} and {} have no field in common", a.source, b.source));
   }
   for (const std::string& f : fields)
-    for (const FieldGrid* g : {&a, &b})
+    for (const FieldData* g : {&a, &b})
       if (g->column_index(f) < 0) {
         std::string have;
         for (const std::string& n : g->field_names())
@@ -111,7 +111,7 @@ std::vector<FieldDifference> compare_fields(const FieldGrid& a, const FieldGrid&
                          fmt::format("its fields: {}", have));
       }
 
-  const FieldGrid& common = coarser_grid(a, b) == 0 ? a : b;
+  const FieldData& common = coarser_grid(a, b) == 0 ? a : b;
   std::vector<FieldDifference> out;
   for (const std::string& f : fields) {
     const std::vector<double> va = resample(a, f, common), vb = resample(b, f, common);

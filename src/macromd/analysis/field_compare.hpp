@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 
 namespace macromd {
 
@@ -27,16 +27,16 @@ struct FieldDifference {
 };
 
 // Which grid is the common one: 0 for a, 1 for b.
-[[nodiscard]] int coarser_grid(const FieldGrid& a, const FieldGrid& b);
+[[nodiscard]] int coarser_grid(const FieldData& a, const FieldData& b);
 
 // Throws InputError when the grids have different dimensions or a field of `fields` is missing
 // from either; `fields` empty: every field the two have in common, in a's order.
-[[nodiscard]] std::vector<FieldDifference> compare_fields(const FieldGrid& a, const FieldGrid& b,
+[[nodiscard]] std::vector<FieldDifference> compare_fields(const FieldData& a, const FieldData& b,
                                                           std::vector<std::string> fields = {});
 
 // The values of field `name` of `from` interpolated at the cell centres of `onto` (scaled
 // coordinates), nan where not valid as above; `onto` only lends its geometry.
-[[nodiscard]] std::vector<double> resample(const FieldGrid& from, const std::string& name,
-                                           const FieldGrid& onto);
+[[nodiscard]] std::vector<double> resample(const FieldData& from, const std::string& name,
+                                           const FieldData& onto);
 
 }  // namespace macromd

@@ -8,11 +8,11 @@
 
 namespace macromd {
 
-FieldSpread field_spread(std::span<const FieldGrid> replicas) {
+FieldSpread field_spread(std::span<const FieldData> replicas) {
   if (replicas.size() < 2)
     throw InputError(fmt::format("a spread needs at least 2 replicas, got {}", replicas.size()));
-  const FieldGrid& first = replicas.front();
-  for (const FieldGrid& g : replicas)
+  const FieldData& first = replicas.front();
+  for (const FieldData& g : replicas)
     if (g.dimension != first.dimension || g.cells != first.cells || g.lo != first.lo ||
         g.hi != first.hi)
       throw InputError(
@@ -20,12 +20,12 @@ FieldSpread field_spread(std::span<const FieldGrid> replicas) {
   std::vector<std::string> fields;
   for (const std::string& f : first.field_names()) {
     bool everywhere = true;
-    for (const FieldGrid& g : replicas) everywhere = everywhere && g.column_index(f) >= 0;
+    for (const FieldData& g : replicas) everywhere = everywhere && g.column_index(f) >= 0;
     if (everywhere) fields.push_back(f);
   }
 
   // Geometry and metadata of the first replica; cell centres from it too.
-  FieldGrid base = first;
+  FieldData base = first;
   base.columns.clear();
   base.values.clear();
   base.meta["replicas"] = fmt::format("{}", replicas.size());
@@ -38,13 +38,13 @@ FieldSpread field_spread(std::span<const FieldGrid> replicas) {
       base.values.push_back(first.column(c));
     }
   std::vector<double> samples(n, 0.0), valid(n, 1.0);
-  for (const FieldGrid& g : replicas)
+  for (const FieldData& g : replicas)
     for (std::size_t k = 0; k < n; ++k) {
       if (g.column_index("samples") >= 0) samples[k] += g.column("samples")[k];
       if (!g.valid(k)) valid[k] = 0.0;
     }
   base.samples = 0;
-  for (const FieldGrid& g : replicas) base.samples += g.samples;
+  for (const FieldData& g : replicas) base.samples += g.samples;
   base.columns.push_back("samples");
   base.values.push_back(samples);
   base.columns.push_back("valid");
@@ -60,10 +60,10 @@ FieldSpread field_spread(std::span<const FieldGrid> replicas) {
       // spread of exactly 0.
       const double v0 = first.column(f)[k];
       double offset = 0.0;
-      for (const FieldGrid& g : replicas) offset += g.column(f)[k] - v0;
+      for (const FieldData& g : replicas) offset += g.column(f)[k] - v0;
       const double m = v0 + offset / count;
       double sq = 0.0;
-      for (const FieldGrid& g : replicas) sq += (g.column(f)[k] - m) * (g.column(f)[k] - m);
+      for (const FieldData& g : replicas) sq += (g.column(f)[k] - m) * (g.column(f)[k] - m);
       mean[k] = m;
       spread[k] = std::sqrt(sq / (count - 1.0));
     }

@@ -5,17 +5,17 @@
 // A cell is valid in the result only if it is valid in every replica; its `samples` is the sum.
 #include <span>
 
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 
 namespace macromd {
 
 struct FieldSpread {
-  FieldGrid mean;
-  FieldGrid std;
+  FieldData mean;
+  FieldData std;
 };
 
 // Throws InputError unless there are at least two replicas with the same dimension, box and
 // cells; the fields are those of the first replica that every replica has.
-[[nodiscard]] FieldSpread field_spread(std::span<const FieldGrid> replicas);
+[[nodiscard]] FieldSpread field_spread(std::span<const FieldData> replicas);
 
 }  // namespace macromd

@@ -11,14 +11,14 @@
 
 namespace macromd {
 
-FieldGrid pick_field_window(const std::string& run_dir, const std::string& name,
+FieldData pick_field_window(const std::string& run_dir, const std::string& name,
                             std::optional<double> time) {
   const std::vector<FieldWindowFile> windows = list_field_windows(run_dir, name);
   if (!time) return read_field_csv(windows.back().path);
-  FieldGrid best;
+  FieldData best;
   bool have = false;
   for (const FieldWindowFile& w : windows) {
-    FieldGrid g = read_field_csv(w.path);
+    FieldData g = read_field_csv(w.path);
     if (!have || std::abs(g.time - *time) < std::abs(best.time - *time)) {
       best = std::move(g);
       have = true;
@@ -36,7 +36,7 @@ std::string difference_csv(const std::vector<FieldDifference>& rows) {
 
 namespace {
 
-[[nodiscard]] std::string describe(const FieldGrid& g) {
+[[nodiscard]] std::string describe(const FieldData& g) {
   std::string cells;
   for (const int c : g.cells) cells += fmt::format("{}{}", cells.empty() ? "" : "x", c);
   return fmt::format("step {}, time {:.6g}, {} cells", g.step, g.time, cells);
@@ -45,10 +45,10 @@ namespace {
 }  // namespace
 
 int compare_command(const CompareOptions& options) {
-  const FieldGrid a = pick_field_window(options.run_a, options.name, options.time);
-  const FieldGrid b = pick_field_window(options.run_b, options.name, options.time);
+  const FieldData a = pick_field_window(options.run_a, options.name, options.time);
+  const FieldData b = pick_field_window(options.run_b, options.name, options.time);
   const std::vector<FieldDifference> rows = compare_fields(a, b, options.fields);
-  const FieldGrid& common = coarser_grid(a, b) == 0 ? a : b;
+  const FieldData& common = coarser_grid(a, b) == 0 ? a : b;
   fmt::print("A: {} ({})\nB: {} ({})\n", options.run_a, describe(a), options.run_b, describe(b));
   fmt::print("common grid: {} (scaled coordinates)\n",
              describe(common).substr(describe(common).rfind(", ") + 2));

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "macromd/analysis/field_compare.hpp"
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 
 namespace macromd {
 
@@ -20,7 +20,7 @@ struct CompareOptions {
 
 // The window of run `run_dir`'s field output `name` nearest `time` (the last when unset; the
 // earlier on a tie).
-[[nodiscard]] FieldGrid pick_field_window(const std::string& run_dir, const std::string& name,
+[[nodiscard]] FieldData pick_field_window(const std::string& run_dir, const std::string& name,
                                           std::optional<double> time);
 
 // `field,cells,l1,l2,linf` rows, numbers in shortest round-trip form.

@@ -18,7 +18,7 @@
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 #include "macromd/render/line_plot.hpp"
 
 namespace macromd {
@@ -44,7 +44,7 @@ void write_spread(const std::string& value_dir, int replicas, const std::string&
   }
   for (const auto& [step, count] : seen) {
     if (count != replicas) continue;
-    std::vector<FieldGrid> grids;
+    std::vector<FieldData> grids;
     for (const auto& list : windows)
       for (const FieldWindowFile& w : list)
         if (w.step == step) grids.push_back(read_field_csv(w.path));
@@ -53,7 +53,7 @@ void write_spread(const std::string& value_dir, int replicas, const std::string&
       const fs::path folder = fs::path(value_dir) / "fields" / what;
       fs::create_directories(folder);
       write_file_atomically((folder / field_window_file_name(step)).string(),
-                            field_csv_text(*grid));
+                            format_field_data_csv(*grid));
     }
   }
 }
@@ -131,8 +131,8 @@ std::vector<ConvergenceRow> write_sweep_results(const std::string& dir,
   std::map<std::string, PlotSeries> series;
   std::vector<std::string> order;
   for (std::size_t i = 1; i < value_dirs.size(); ++i) {
-    const FieldGrid a = pick_field_window(value_dirs[i - 1], compared, std::nullopt);
-    const FieldGrid b = pick_field_window(value_dirs[i], compared, std::nullopt);
+    const FieldData a = pick_field_window(value_dirs[i - 1], compared, std::nullopt);
+    const FieldData b = pick_field_window(value_dirs[i], compared, std::nullopt);
     for (const FieldDifference& d : compare_fields(a, b)) {
       rows.push_back({labels[i - 1], labels[i], x[i], d.field, d.cells, d.l1, d.l2, d.linf});
       if (!series.count(d.field)) order.push_back(d.field);

@@ -26,7 +26,9 @@
 
 namespace macromd {
 
-struct FieldGrid {
+// One window of a field output as read back from its CSV file (the averager has its own types for
+// what it accumulates; this one is only the file's content).
+struct FieldData {
   int dimension = 2;
   std::int64_t step = 0;
   double time = 0.0;
@@ -54,11 +56,11 @@ struct FieldGrid {
 // Reads a field CSV file; throws InputError at `path:line` on anything that does not follow the
 // layout above (missing metadata, a row of the wrong length, a number that is not one, a cell
 // count that does not match `cells`).
-[[nodiscard]] FieldGrid read_field_csv(const std::string& path);
+[[nodiscard]] FieldData read_field_csv(const std::string& path);
 
 // The file text of `grid` (metadata from its members, then `meta` keys not among them), numbers
 // in their shortest round-trip form.
-[[nodiscard]] std::string field_csv_text(const FieldGrid& grid);
+[[nodiscard]] std::string format_field_data_csv(const FieldData& grid);
 
 // One window of a field output, found by file name.
 struct FieldWindowFile {

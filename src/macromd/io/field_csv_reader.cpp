@@ -1,4 +1,4 @@
-#include "macromd/io/field_csv.hpp"
+#include "macromd/io/field_csv_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -60,7 +60,7 @@ class Reader {
     return value;
   }
 
-  [[nodiscard]] std::vector<double> numbers(const FieldGrid& g, const std::string& key,
+  [[nodiscard]] std::vector<double> numbers(const FieldData& g, const std::string& key,
                                             std::size_t size) const {
     const auto it = g.meta.find(key);
     if (it == g.meta.end()) fail(1, fmt::format("missing metadata line '# {} = ...'", key));
@@ -73,10 +73,10 @@ class Reader {
     return out;
   }
 
-  FieldGrid read() {
+  FieldData read() {
     std::ifstream in(path_);
     if (!in) throw InputError(fmt::format("cannot read field file '{}'", path_));
-    FieldGrid g;
+    FieldData g;
     g.source = path_;
     std::string text;
     int line = 0;
@@ -163,38 +163,38 @@ class Reader {
 
 }  // namespace
 
-std::size_t FieldGrid::cell_count() const {
+std::size_t FieldData::cell_count() const {
   std::size_t n = 1;
   for (const int c : cells) n *= static_cast<std::size_t>(c);
   return n;
 }
 
-int FieldGrid::column_index(const std::string& name) const {
+int FieldData::column_index(const std::string& name) const {
   const auto it = std::find(columns.begin(), columns.end(), name);
   return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
 }
 
-const std::vector<double>& FieldGrid::column(const std::string& name) const {
+const std::vector<double>& FieldData::column(const std::string& name) const {
   const int k = column_index(name);
   if (k < 0) throw std::out_of_range("field grid has no column " + name);
   return values[static_cast<std::size_t>(k)];
 }
 
-bool FieldGrid::valid(std::size_t k) const {
+bool FieldData::valid(std::size_t k) const {
   const int v = column_index("valid");
   return v < 0 || values[static_cast<std::size_t>(v)][k] != 0.0;
 }
 
-std::vector<std::string> FieldGrid::field_names() const {
+std::vector<std::string> FieldData::field_names() const {
   std::vector<std::string> out;
   for (const std::string& c : columns)
     if (std::find(kNonFields.begin(), kNonFields.end(), c) == kNonFields.end()) out.push_back(c);
   return out;
 }
 
-FieldGrid read_field_csv(const std::string& path) { return Reader(path).read(); }
+FieldData read_field_csv(const std::string& path) { return Reader(path).read(); }
 
-std::string field_csv_text(const FieldGrid& g) {
+std::string format_field_data_csv(const FieldData& g) {
   std::string out = "# macromd field 1\n";
   out += fmt::format("# dimension = {}\n# step = {}\n# time = {}\n# samples = {}\n", g.dimension,
                      g.step, g.time, g.samples);
