@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
       "compare", "L1/L2/Linf differences of two runs' fields on a common scaled grid");
   compare_cmd->add_option("run_a", compare.run_a, "first run directory")->required();
   compare_cmd->add_option("run_b", compare.run_b, "second run directory")->required();
-  compare_cmd->add_option("--field", compare.fields, "compare only this field (repeatable)");
+  compare_cmd->add_option("--field", compare.fields, "compare only this field (repeatable)")
+      ->allow_extra_args(false);
   CLI::Option* time_opt = compare_cmd->add_option(
       "--time", compare_time, "use each run's window nearest this time (default: the last)");
   compare_cmd->add_option("--name", compare.name, "field output name (default: fields)");
