@@ -58,14 +58,15 @@ const Names kLatticeTypes = {"hex", "square", "fcc", "bcc", "sc", "random"};
 const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance", "origin"};
 const Names kImportFormats = {"lammps-data", "extxyz"};
 const Names kImportKeys = {"format", "file", "species_map", "velocities"};
-const Names kOutputKeys = {"thermo", "trajectory",       "image",
-                           "field",  "contact_distance", "fragments"};
+const Names kOutputKeys = {"thermo", "trajectory", "image", "field"};
 const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md"};
 const Names kTrajectoryKeys = {"format", "every", "columns"};
 const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
                                   "velocity", "force",   "kinetic_energy", "potential_energy",
                                   "speed",    "virial",  "coordination",   "damage"};
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
+// [output] keys of the contact analysis (analysis/damage.hpp, docs/fields.md).
+const Names kContactKeys = {"contact_distance", "fragments"};
 const Names kImageFormats = {"png"};
 const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
 // Image keys that the renderer checks itself (docs/rendering.md): passed on as TOML text.
@@ -685,7 +686,9 @@ class Validator {
       return;
     }
     const TableReader r = root_.sub("output", "[output]");
-    r.allow_only(kOutputKeys);
+    Names output_keys = kOutputKeys;
+    output_keys.insert(output_keys.end(), kContactKeys.begin(), kContactKeys.end());
+    r.allow_only(output_keys);
     out.thermo = r.integer("thermo").value_or(out.thermo);
     r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
             "0 logs only the first and last step");

@@ -163,13 +163,13 @@ struct OutputSpec {    // one trajectory / field / image output
 
 struct OutputSection {
   std::int64_t thermo = 100;
-  std::vector<OutputSpec> trajectories;
-  std::vector<OutputSpec> fields;
-  std::vector<OutputSpec> images;
   // Contacts (analysis/damage.hpp): pairs closer than contact_distance pair sigma; fragments
   // adds the fragment count and the largest fragment to every thermo line.
   double contact_distance = 1.5;
   bool fragments = false;
+  std::vector<OutputSpec> trajectories;
+  std::vector<OutputSpec> fields;
+  std::vector<OutputSpec> images;
   Origin origin;
 };
 
