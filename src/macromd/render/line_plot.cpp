@@ -57,13 +57,13 @@ std::string render_line_plot(const LinePlot& plot) {
   const bool log_y =
       plot.log_y && std::all_of(plot.series.begin(), plot.series.end(), [](const PlotSeries& s) {
         return std::all_of(s.y.begin(), s.y.end(),
-                           [](double y) { return !std::isfinite(y) || y > 0.0; });
+                           [](double y) { return !std::isfinite(y) || y >= 0.0; });
       });
   const auto ty = [log_y](double y) { return log_y ? std::log10(y) : y; };
   Range xr, yr;
   for (const PlotSeries& s : plot.series)
     for (std::size_t k = 0; k < std::min(s.x.size(), s.y.size()); ++k)
-      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) {
+      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k]) && (!log_y || s.y[k] > 0.0)) {
         xr.add(s.x[k]);
         yr.add(ty(s.y[k]));
       }

@@ -1,7 +1,8 @@
 #pragma once
 // A line plot as a PNG (cairo): one or more named series of (x, y) points, axes with ticks and
 // labels, a legend. Used for the convergence plot of `macromd sweep`. The y axis is logarithmic
-// when asked and every y is > 0 (differences spanning decades); otherwise linear.
+// when asked and no y is negative (differences spanning decades; zeros are not drawn there);
+// otherwise linear.
 #include <string>
 #include <vector>
 
