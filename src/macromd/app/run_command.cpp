@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/field_outputs.hpp"
 #include "macromd/app/manifest.hpp"
 #include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
@@ -30,6 +31,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
+  for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
   prepare_from_scenario(sim,
                         scenario);  // the last input checks: nothing is written before they pass
   enable_damage_tracking(sim, scenario);
@@ -78,6 +80,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     writer->set_final_step(last_step);
     sim.add_observer(std::move(writer));
   }
+  // Field, profile and probe outputs sample on their own grid of steps: no final-step extra.
+  for (auto& observer : make_field_outputs<D>(scenario, dir)) sim.add_observer(std::move(observer));
   if (terminal && isatty(fileno(stdout))) thermo->set_table_line_prefix("\r\033[K");
   sim.add_observer(std::move(thermo));
 
@@ -94,7 +98,10 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     sim.setup();
     for (const StageSection& stage : scenario.stages) {
       sim.set_tools_move(stage.tools_move);
-      sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every);
+      sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every,
+                         thermostat_groups(sim.system(), stage));
+      sim.set_langevin(stage.thermostat_temperature,
+                       stage.thermostat_type == "langevin" ? stage.thermostat_damping : 0.0);
       sim.run(stage.steps);
     }
     sim.finish();

@@ -19,6 +19,7 @@
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/field_csv_reader.hpp"
+#include "macromd/io/field_vti.hpp"
 #include "macromd/render/line_plot.hpp"
 
 namespace macromd {
@@ -30,6 +31,28 @@ namespace fs = std::filesystem;
   for (const std::string& s : sets)
     if (s.rfind("simulation.seed=", 0) == 0) return true;
   return false;
+}
+
+// A window read back from CSV as the averager's FieldWindow, for its VTI writer.
+[[nodiscard]] FieldWindow as_window(const FieldData& d) {
+  FieldWindow w;
+  w.step = d.step;
+  w.time = d.time;
+  w.samples = d.samples;
+  w.min_samples = static_cast<std::int64_t>(d.min_samples);
+  w.grid.dimension = d.dimension;
+  for (int a = 0; a < d.dimension; ++a) {
+    w.grid.lo[a] = d.lo[a];
+    w.grid.hi[a] = d.hi[a];
+    w.grid.cells[a] = d.cells[a];
+    w.grid.cell_size[a] = (d.hi[a] - d.lo[a]) / d.cells[a];
+  }
+  if (d.dimension == 2) w.grid.hi[2] = w.grid.lo[2] + 1.0;
+  w.table.rows = d.cell_count();
+  for (std::size_t c = 0; c < d.columns.size(); ++c)
+    if (d.columns[c] != "x" && d.columns[c] != "y" && d.columns[c] != "z")
+      w.table.columns.push_back({d.columns[c], d.values[c]});
+  return w;
 }
 
 // The mean and std maps of every window step the replicas all have, into
@@ -54,6 +77,9 @@ void write_spread(const std::string& value_dir, int replicas, const std::string&
       fs::create_directories(folder);
       write_file_atomically((folder / field_window_file_name(step)).string(),
                             format_field_data_csv(*grid));
+      const std::string vti = field_window_file_name(step);
+      write_file_atomically((folder / (vti.substr(0, vti.size() - 4) + ".vti")).string(),
+                            format_field_vti(as_window(*grid)));
     }
   }
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 
 #include "macromd/core/error.hpp"
@@ -13,6 +14,8 @@
 #include "macromd/force/gravity.hpp"
 #include "macromd/force/lennard_jones.hpp"
 #include "macromd/force/pair_force.hpp"
+#include "macromd/force/wall_force.hpp"
+#include "macromd/integrate/explosion.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/scene/bonds.hpp"
@@ -185,10 +188,15 @@ std::vector<Seed<D>> fill_body(const Scenario& scenario, const BodySection& body
   return out;
 }
 
-// The bonds of particles [first, last) of `body` (scene/bonds.hpp), checked against the box.
+// Where each body's particles are: name -> [first, last).
+using BodyRanges = std::map<std::string, std::pair<std::size_t, std::size_t>>;
+
+// The bonds of particles [first, last) of `body` (scene/bonds.hpp), and to the bodies it joins
+// (all in `ranges`), checked against the box.
 template <int D>
 std::vector<Bond> make_bonds(const Scenario& scenario, const BodySection& body,
-                             const System<D>& system, std::size_t first, std::size_t last) {
+                             const System<D>& system, std::size_t first, std::size_t last,
+                             const BodyRanges& ranges) {
   const BondSpec& spec = *body.bonds;
   const SourcePosition where = spec.origin.of("factor");
   const double spacing = nearest_neighbour_spacing(system.particles, first, last, system.box);
@@ -213,6 +221,17 @@ std::vector<Bond> make_bonds(const Scenario& scenario, const BodySection& body,
   prototype.exclude_lj = spec.exclude_lj;
   std::vector<Bond> bonds =
       bond_neighbours(system.particles, first, last, system.box, reach, prototype);
+  for (const std::string& other : spec.join) {
+    const auto [other_first, other_last] = ranges.at(other);
+    std::vector<Bond> across = bond_across(system.particles, first, last, other_first,
+                                           other_last, system.box, reach, prototype);
+    if (across.empty())
+      throw InputError(fmt::format("body '{}' joins body '{}', but no particle of one is within "
+                                   "{:.4g} (factor {} x spacing {:.4g}) of the other",
+                                   body.name, other, reach, spec.factor, spacing),
+                       spec.origin.of("join"), "move the bodies together, or raise the factor");
+    bonds.insert(bonds.end(), across.begin(), across.end());
+  }
   // A bond across a periodic face reaches its partner through the ghost layer, cutoff + skin
   // wide (bond_force.hpp). The body's ids are consecutive from p.id[first].
   const double layer = system.pairs.max_cutoff() + scenario.simulation.skin;
@@ -239,6 +258,101 @@ Selection make_selection(const SelectionSpec& spec, const Scenario& scenario,
     for (std::size_t b = 0; b < scenario.bodies.size(); ++b)
       if (scenario.bodies[b].name == name) s.groups.push_back(static_cast<int>(b));
   return s;
+}
+
+Wall make_wall(const WallSection& w, const Scenario& scenario, const PairTable& pairs) {
+  Wall wall;
+  wall.name = w.name;
+  wall.axis = w.axis;
+  wall.position = w.position;
+  wall.side = w.side == "lo" ? WallSide::kLo : w.side == "hi" ? WallSide::kHi : WallSide::kBoth;
+  wall.kind = w.kind == "lj93"    ? WallKind::kLj93
+              : w.kind == "lj104" ? WallKind::kLj104
+                                  : WallKind::kReflecting;
+  wall.epsilon = w.epsilon;
+  wall.sigma = w.sigma;
+  wall.cutoff = w.cutoff.value_or(scenario.simulation.cutoff * w.sigma);
+  wall.velocity = w.velocity;
+  wall.start_time = w.start;
+  if (w.stop) wall.stop_time = *w.stop;
+  if (!w.species.empty()) {
+    wall.species.assign(static_cast<std::size_t>(pairs.size()), 0);
+    for (const std::string& name : w.species) wall.species[pairs.find(name)] = 1;
+  }
+  return wall;
+}
+
+// Free particles must start on the side of a one-sided wall that it acts on (a particle on the
+// other side would never feel it), and away from a soft wall's singular core.
+template <int D>
+void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>& system,
+                      const SimulationSection& sim) {
+  const auto& p = system.particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    if (system.groups[p.group[i]].motion != Motion::kFree || !wall.acts_on(p.species[i])) continue;
+    const double d = p.x[wall.axis][i] - wall.position;
+    const bool wrong =
+        (wall.side == WallSide::kLo && d < 0.0) || (wall.side == WallSide::kHi && d > 0.0);
+    const std::string axis = kAxisName[wall.axis];
+    if (wrong)
+      throw InputError(
+          fmt::format("wall '{}': particle {} of body '{}' starts at {} = {}, on the side of the "
+                      "wall it does not act on (side = \"{}\" acts on particles {} {} = {})",
+                      wall.name, p.id[i], system.groups[p.group[i]].name, axis, p.x[wall.axis][i],
+                      spec.side, spec.side == "lo" ? "above" : "below", axis, wall.position),
+          spec.origin.of("position"), "move the wall, or give it side = \"both\"");
+    const double limit = sim.min_start_distance * wall.sigma;
+    if (wall.kind != WallKind::kReflecting && !sim.allow_close_start && std::abs(d) < limit)
+      throw InputError(
+          fmt::format("wall '{}': particle {} of body '{}' starts {:.4g} from the wall, closer "
+                      "than {} sigma ({:.4g}): the wall would throw it away",
+                      wall.name, p.id[i], system.groups[p.group[i]].name, std::abs(d),
+                      sim.min_start_distance, limit),
+          spec.origin.of("position"), "move the wall or the body");
+  }
+}
+
+// The explosion of a scenario table, refused when its region holds no free particle at the
+// start (a blast that would find nothing to push is a mistake in the file).
+template <int D>
+Explosion<D> make_explosion(const ExplosionSection& e, int index, const System<D>& system,
+                            const SimulationSection& sim) {
+  Explosion<D> blast;
+  blast.name = e.name;
+  blast.time = e.time;
+  blast.region = make_shape<D>(e.region);
+  blast.center = to_vec<D>(e.center);
+  blast.energy = e.energy;
+  blast.mode = e.mode == "thermal" ? ExplosionMode::kThermal : ExplosionMode::kRadial;
+  blast.index = index;
+  const std::size_t members = explosion_members(system, blast).size();
+  const std::size_t needed = blast.mode == ExplosionMode::kThermal ? 2 : 1;
+  if (members < needed)
+    throw InputError(
+        fmt::format("explosion '{}': its region holds {} free particle{} at the "
+                    "start{}",
+                    e.name, members, members == 1 ? "" : "s",
+                    members == 0 ? ", so there is nothing to push" : "; a thermal blast needs two"),
+        e.region.origin.table, "move or enlarge the region so that it covers part of a free body");
+  // The blast tried on a copy of the starting state: a speed that crosses more than half the
+  // neighbour skin in one step would stop the run as unstable the moment it goes off.
+  System<D> trial = system;
+  const auto start_velocities = trial.particles.v;
+  explode(trial, blast, start_velocities, sim.seed);
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < trial.particles.n_local(); ++i)
+    fastest = std::max(fastest, norm(trial.particles.velocity(i)));
+  const double limit = 0.5 * sim.skin;
+  if (fastest * sim.timestep > limit)
+    throw InputError(
+        fmt::format("explosion '{}': energy {} gives particles speeds up to {:.4g}, which move "
+                    "{:.4g} in one step of {}, more than half the neighbour skin ({}): the run "
+                    "would stop as unstable",
+                    e.name, e.energy, fastest, fastest * sim.timestep, sim.timestep, limit),
+        e.origin.of("energy"),
+        fmt::format("use a timestep below {:.3g}, a larger skin, or less energy",
+                    limit / fastest));
+  return blast;
 }
 
 template <int D>
@@ -282,6 +396,7 @@ Model<D> build_model(const Scenario& scenario) {
 
   std::vector<std::unique_ptr<Shape<D>>> shapes(scenario.bodies.size());
   std::int64_t next_id = 1;
+  BodyRanges ranges;
   for (std::size_t b = 0; b < scenario.bodies.size(); ++b) {
     const BodySection& body = scenario.bodies[b];
     system.groups.push_back(make_group<D>(body));
@@ -320,6 +435,7 @@ Model<D> build_model(const Scenario& scenario) {
     for (const Seed<D>& s : kept)
       system.particles.add(s.r, s.v, s.species, next_id++, static_cast<int>(b));
     const std::size_t last = system.particles.n_local();
+    ranges[body.name] = {first, last};
     const auto in_body = [first, last](std::size_t i) { return i >= first && i < last; };
 
     if (body.role == "free" && body.temperature > 0.0)
@@ -335,7 +451,7 @@ Model<D> build_model(const Scenario& scenario) {
     }
     std::size_t n_bonds = 0;
     if (body.bonds) {
-      std::vector<Bond> bonds = make_bonds(scenario, body, system, first, last);
+      std::vector<Bond> bonds = make_bonds(scenario, body, system, first, last, ranges);
       n_bonds = bonds.size();
       system.bonds.insert(system.bonds.end(), bonds.begin(), bonds.end());
     }
@@ -352,6 +468,18 @@ Model<D> build_model(const Scenario& scenario) {
   for (const DragSection& drag : scenario.drag)
     model.forces.add(
         std::make_unique<Drag<D>>(drag.gamma, make_selection(drag.select, scenario, system.pairs)));
+  for (const WallSection& w : scenario.walls) {
+    system.walls.push_back(make_wall(w, scenario, system.pairs));
+    check_wall_start(w, system.walls.back(), system, scenario.simulation);
+  }
+  const bool lj_walls = std::any_of(system.walls.begin(), system.walls.end(),
+                                    [](const Wall& w) { return w.kind != WallKind::kReflecting; });
+  if (lj_walls) model.forces.add(std::make_unique<WallForce<D>>());
+  for (std::size_t e = 0; e < scenario.explosions.size(); ++e)
+    model.explosions.push_back(
+        make_explosion<D>(scenario.explosions[e], static_cast<int>(e), system,
+                          scenario.simulation));
+  model.settings.seed = scenario.simulation.seed;
   model.settings.dt = scenario.simulation.timestep;
   model.settings.skin = scenario.simulation.skin;
   model.settings.min_start_distance = scenario.simulation.min_start_distance;
@@ -389,8 +517,20 @@ void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario) {
   }
 }
 
+template <int D>
+std::vector<char> thermostat_groups(const System<D>& system, const StageSection& stage) {
+  if (stage.thermostat_bodies.empty()) return {};
+  std::vector<char> groups(system.groups.size(), 0);
+  for (std::size_t g = 0; g < system.groups.size(); ++g)
+    groups[g] = std::find(stage.thermostat_bodies.begin(), stage.thermostat_bodies.end(),
+                          system.groups[g].name) != stage.thermostat_bodies.end();
+  return groups;
+}
+
 template void prepare_from_scenario<2>(Simulation<2>&, const Scenario&);
 template void prepare_from_scenario<3>(Simulation<3>&, const Scenario&);
+template std::vector<char> thermostat_groups<2>(const System<2>&, const StageSection&);
+template std::vector<char> thermostat_groups<3>(const System<3>&, const StageSection&);
 template Model<2> build_model<2>(const Scenario&);
 template Model<3> build_model<3>(const Scenario&);
 

@@ -6,6 +6,7 @@
 // and reported at the scenario position of the key at fault: a body outside the box, bodies
 // that overlap, a body with no particles, a cutoff too long for the box, a timestep that would
 // move a particle too far in the first step.
+// Also analytic walls (into the system, with their force term) and explosions (into the model).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@ struct Model {
   ForceField<D> forces;
   EngineSettings settings;
   std::vector<BodyReport> bodies;
+  std::vector<Explosion<D>> explosions;  // hand to Simulation::add_explosion
 };
 
 template <int D>
@@ -39,5 +41,11 @@ template <int D>
 // scenario file.
 template <int D>
 void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario);
+
+// Per group of `system`, whether the stage's thermostat acts on it (Simulation::set_thermostat);
+// empty when it acts on every free group.
+template <int D>
+[[nodiscard]] std::vector<char> thermostat_groups(const System<D>& system,
+                                                  const StageSection& stage);
 
 }  // namespace macromd

@@ -28,8 +28,8 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage",   "box",  "species", "pair",
-                         "body",       "gravity", "drag", "output"};
+const Names kSections = {"simulation", "stage", "box",  "species",   "pair",  "body",
+                         "gravity",    "drag",  "wall", "explosion", "output"};
 const Names kSimulationKeys = {"name",
                                "dimension",
                                "seed",
@@ -39,16 +39,25 @@ const Names kSimulationKeys = {"name",
                                "min_start_distance",
                                "allow_close_start"};
 const Names kStageKeys = {"name", "steps", "time", "tools_move", "thermostat"};
-const Names kThermostatKeys = {"temperature", "every"};
+const Names kThermostatKeys = {"type", "temperature", "every", "damping", "bodies"};
+const Names kThermostatTypes = {"rescale", "langevin"};
 const Names kBoxKeys = {"lo", "hi", "boundary"};
 const Names kBoundaries = {"periodic", "reflecting", "open"};
 const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
 const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
 const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",        "velocity",
                          "temperature", "role",    "start", "stop",    "allow_overlap", "bonds"};
-const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj"};
+const Names kBondKeys = {"factor",     "stiffness", "damping",
+                         "break_strain", "exclude_lj", "join"};
 const Names kGravityKeys = {"g", "species", "bodies"};
 const Names kDragKeys = {"gamma", "species", "bodies"};
+const Names kWallKeys = {"name",  "axis",   "position", "side",  "kind", "epsilon",
+                         "sigma", "cutoff", "velocity", "start", "stop", "species"};
+const Names kWallKinds = {"lj93", "lj104", "reflecting"};
+const Names kWallSides = {"lo", "hi", "both"};
+const Names kAxes = {"x", "y", "z"};
+const Names kExplosionKeys = {"name", "time", "region", "center", "energy", "mode"};
+const Names kExplosionModes = {"radial", "thermal"};
 const Names kRoles = {"free", "fixed", "tool"};
 const Names kShapeTypes = {"rectangle", "box",        "disc",  "sphere",    "ring",
                            "polygon",   "half-space", "union", "difference"};
@@ -58,9 +67,12 @@ const Names kLatticeTypes = {"hex", "square", "fcc", "bcc", "sc", "random"};
 const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance", "origin"};
 const Names kImportFormats = {"lammps-data", "extxyz"};
 const Names kImportKeys = {"format", "file", "species_map", "velocities"};
-const Names kOutputKeys = {"thermo", "trajectory", "image", "field"};
-const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md"};
+const Names kOutputKeys = {"thermo", "trajectory", "image", "field", "profile", "probe"};
+const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md", "lammps-data"};
 const Names kTrajectoryKeys = {"format", "every", "columns"};
+// Trajectory keys that the writer checks itself (io/trajectory_factory.hpp): passed on as TOML
+// text.
+const Names kTrajectoryOptionKeys = {"file", "compression", "final"};
 const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
                                   "velocity", "force",   "kinetic_energy", "potential_energy",
                                   "speed",    "virial",  "coordination",   "damage"};
@@ -75,9 +87,14 @@ const Names kRendererKeys = {"view",  "view_direction",  "slice", "range", "scal
 const Names kColorBy = {"species",          "group",       "speed", "kinetic_energy",
                         "potential_energy", "coordination"};
 const Names kColormaps = {"viridis", "magma", "diverging"};
-const Names kFieldFormats = {"vti", "csv"};
-const Names kFieldKeys = {"format", "every", "cell_size", "samples", "fields"};
-const Names kFieldNames = {"density", "velocity", "temperature", "pressure"};
+// Cell-averaged outputs (docs/fields.md): the parser checks the keys and `every`; the values
+// are passed on as TOML text and checked by app/field_settings.cpp, which knows the box.
+const Names kFieldKeys = {"every",    "samples", "cell_size",  "min_samples",
+                          "fields",   "name",    "images",     "arrows",
+                          "colormap", "size",    "slice_axis", "slice_position"};
+const Names kProfileKeys = {"every", "samples", "min_samples", "fields", "name",
+                            "start", "end",     "bins",        "width"};
+const Names kProbeKeys = {"every", "samples", "min_samples", "fields", "name", "points", "radius"};
 
 // Keys each shape takes besides `type`.
 const std::map<std::string, Names>& shape_keys() {
@@ -172,8 +189,11 @@ class Validator {
     read_pairs();
     read_stages();
     read_bodies();
+    read_thermostat_bodies();
     read_gravity();
     read_drag();
+    read_walls();
+    read_explosions();
     read_output();
     return std::move(scenario_);
   }
@@ -378,8 +398,24 @@ class Validator {
         const TableReader t = r.sub("thermostat");
         t.allow_only(kThermostatKeys);
         t.require("temperature");
+        s.thermostat_type =
+            t.choice("type", kThermostatTypes, "thermostat type").value_or("rescale");
         s.thermostat_temperature = non_negative(t, "temperature", 0.0);
-        s.thermostat_every = positive_integer(t, "every", 10);
+        if (s.thermostat_type == "langevin") {
+          if (t.has("every"))
+            t.fail_key("every", "a Langevin thermostat acts every step",
+                       "its strength is set by damping, the friction time");
+          if (t.has("bodies"))
+            t.fail_key("bodies", "a Langevin thermostat acts on every free body",
+                       "use the velocity-rescaling thermostat to choose bodies");
+          t.require("damping", "for example damping = 1.0 (tau)");
+          s.thermostat_damping = positive(t, "damping", 0.0);
+        } else {
+          if (t.has("damping"))
+            t.fail_key("damping", "only a Langevin thermostat has a damping time",
+                       "type = \"langevin\", or every = N for velocity rescaling");
+          s.thermostat_every = positive_integer(t, "every", 10);
+        }
       }
       s.origin = r.origin();
       scenario_.stages.push_back(std::move(s));
@@ -574,6 +610,14 @@ class Validator {
       b.role = r.choice("role", kRoles, "role").value_or(b.role);
       b.velocity = r.vector("velocity", dim()).value_or(std::vector<double>(dim(), 0.0));
       b.temperature = non_negative(r, "temperature", b.temperature);
+      // Zero is harmless (and older resolved files write it for every body).
+      if (b.role != "free" && b.temperature > 0.0) {
+        r.fail_key("temperature",
+                   fmt::format("a {} body does not move by Newton's equations, so it has no "
+                               "temperature",
+                               b.role),
+                   "give temperatures to free bodies only");
+      }
       if (b.role == "tool") {
         if (!r.has("velocity")) {
           r.fail_table("a kinematic tool needs a velocity",
@@ -617,6 +661,8 @@ class Validator {
       bonds.break_strain = strain;
     }
     bonds.exclude_lj = r.boolean("exclude_lj").value_or(bonds.exclude_lj);
+    // Bodies written above this one (body_names() holds only those so far).
+    bonds.join = name_list(r, "join", body_names(), "body", {});
     bonds.origin = r.origin();
     return bonds;
   }
@@ -625,6 +671,24 @@ class Validator {
     Names names;
     for (const auto& b : scenario_.bodies) names.push_back(b.name);
     return names;
+  }
+
+  // thermostat.bodies of each stage, once the bodies are known: free bodies only.
+  void read_thermostat_bodies() {
+    std::size_t index = 0;
+    for (const auto& r : root_.tables("stage")) {
+      StageSection& stage = scenario_.stages[index++];
+      if (!r.has("thermostat")) continue;
+      const TableReader t = r.sub("thermostat");
+      stage.thermostat_bodies = name_list(t, "bodies", body_names(), "body", {});
+      for (const std::string& name : stage.thermostat_bodies)
+        for (const auto& body : scenario_.bodies)
+          if (body.name == name)
+            t.check(body.role == "free", "bodies",
+                    fmt::format("body '{}' is {}: only free bodies have a temperature to hold",
+                                name, body.role),
+                    "list only free bodies");
+    }
   }
 
   // species = [...] and bodies = [...] of an external field: names defined above, each once.
@@ -667,6 +731,87 @@ class Validator {
     }
   }
 
+  void read_walls() {
+    std::map<std::string, SourcePosition> seen;
+    auto tables = root_.tables("wall");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      TableReader& r = tables[i];
+      WallSection w;
+      w.name = read_name(r, "wall", fmt::format("wall{}", i + 1), kWallKeys, seen);
+      r.require("axis", dim() == 2 ? "axis = \"x\" or \"y\"" : "axis = \"x\", \"y\" or \"z\"");
+      const std::string axis = *r.choice("axis", kAxes, "axis");
+      w.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+      r.check(static_cast<std::size_t>(w.axis) < dim(), "axis",
+              fmt::format("the scenario is {}D: it has no {} axis", dim(), axis),
+              dim() == 2 ? "use x or y" : "");
+      r.check(scenario_.box.boundary[w.axis] != "periodic", "axis",
+              fmt::format("the box is periodic along {}: particles would come round to the "
+                          "wall's other side",
+                          axis),
+              fmt::format("make [box] boundary along {} reflecting or open", axis));
+      r.require("position");
+      w.position = *r.number("position");
+      const double lo = scenario_.box.lo[w.axis], hi = scenario_.box.hi[w.axis];
+      r.check(w.position >= lo && w.position <= hi, "position",
+              fmt::format("{} is outside the box, which spans [{}, {}] along {}", w.position, lo,
+                          hi, axis));
+      w.side = r.choice("side", kWallSides, "wall side").value_or(w.side);
+      r.require("kind", "kind = \"lj93\", \"lj104\" or \"reflecting\"");
+      w.kind = *r.choice("kind", kWallKinds, "wall kind");
+      if (w.kind == "reflecting") {
+        for (const char* key : {"epsilon", "sigma", "cutoff"})
+          if (r.has(key))
+            r.fail_key(key, fmt::format("a reflecting wall has no {}; it only mirrors", key),
+                       "kind = \"lj93\" or \"lj104\" for a soft wall");
+      } else {
+        w.epsilon = positive(r, "epsilon", w.epsilon);
+        w.sigma = positive(r, "sigma", w.sigma);
+        w.cutoff = optional_positive(r, "cutoff");
+      }
+      w.velocity = r.number("velocity").value_or(0.0);
+      w.start = non_negative(r, "start", w.start);
+      if (const auto stop = r.number("stop")) {
+        r.check(*stop > w.start, "stop",
+                fmt::format("must be > start ({}), got {}", w.start, *stop));
+        w.stop = stop;
+      }
+      w.species = name_list(r, "species", species_names(), "species", {});
+      w.origin = r.origin();
+      scenario_.walls.push_back(std::move(w));
+    }
+  }
+
+  void read_explosions() {
+    std::map<std::string, SourcePosition> seen;
+    auto tables = root_.tables("explosion");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      TableReader& r = tables[i];
+      ExplosionSection e;
+      e.name = read_name(r, "explosion", fmt::format("explosion{}", i + 1), kExplosionKeys, seen);
+      e.time = non_negative(r, "time", e.time);
+      r.require("region",
+                "for example region = { type = \"disc\", center = [20, 20], radius = 5 }");
+      e.region = read_shape(r.sub("region"));
+      const bool round =
+          e.region.type == "disc" || e.region.type == "sphere" || e.region.type == "ring";
+      e.mode = r.choice("mode", kExplosionModes, "explosion mode").value_or(e.mode);
+      if (r.has("center") && e.mode == "thermal") {
+        r.fail_key("center", "a thermal explosion has no center: it heats the region evenly");
+      } else if (r.has("center")) {
+        e.center = *r.vector("center", dim());
+      } else if (round) {
+        e.center = e.region.center;
+      } else if (e.mode == "radial") {
+        r.fail_table(fmt::format("a radial explosion in a {} region needs a center", e.region.type),
+                     "center = [...], the point the blast pushes away from");
+      }
+      r.require("energy", "for example energy = 500.0 (epsilon)");
+      e.energy = positive(r, "energy", 0.0);
+      e.origin = r.origin();
+      scenario_.explosions.push_back(std::move(e));
+    }
+  }
+
   // Common to every output: format (default the first of `formats`) and a required `every`.
   OutputSpec read_output_spec(const TableReader& r, const Names& keys, const Names& formats,
                               std::string_view kind) const {
@@ -676,6 +821,33 @@ class Validator {
         r.choice("format", formats, fmt::format("{} format", kind)).value_or(formats.front());
     r.require("every", "every = 1000 (steps between outputs)");
     spec.every = positive_integer(r, "every", 0);
+    return spec;
+  }
+
+  // An output whose values its writer checks (fields, profiles, probes; docs/fields.md): keys
+  // and `every` are checked here, every other key is passed on as TOML text, and the window
+  // keys every one of them has get their defaults written in, so that the resolved scenario
+  // shows them.
+  OutputSpec read_checked_later(const TableReader& t, const Names& keys, std::string format,
+                                std::string_view default_name) const {
+    t.allow_only(keys);
+    t.require("every", "every = 10 (steps between samples)");
+    OutputSpec spec;
+    spec.format = std::move(format);
+    spec.every = positive_integer(t, "every", 0);
+    // As toml++ prints them, so that defaults and written values read back alike.
+    const auto text_of = [](const toml::node& node) {
+      std::ostringstream text;
+      node.visit([&text](const auto& value) { text << value; });
+      return text.str();
+    };
+    for (const std::string& key : t.keys())
+      if (key != "every") spec.options[key] = text_of(*t.find(key));
+    spec.options.try_emplace("name", text_of(toml::value<std::string>(std::string(default_name))));
+    spec.options.try_emplace("samples", "1");
+    spec.options.try_emplace("min_samples", "1");
+    spec.options.try_emplace("fields", text_of(toml::array{"all"}));
+    spec.origin = t.origin();
     return spec;
   }
 
@@ -695,9 +867,17 @@ class Validator {
     out.contact_distance = positive(r, "contact_distance", out.contact_distance);
     out.fragments = r.boolean("fragments").value_or(out.fragments);
     for (const auto& t : r.tables("trajectory")) {
-      OutputSpec spec = read_output_spec(t, kTrajectoryKeys, kTrajectoryFormats, "trajectory");
+      Names keys = kTrajectoryKeys;
+      keys.insert(keys.end(), kTrajectoryOptionKeys.begin(), kTrajectoryOptionKeys.end());
+      OutputSpec spec = read_output_spec(t, keys, kTrajectoryFormats, "trajectory");
       spec.columns =
           name_list(t, "columns", kTrajectoryColumns, "column", kDefaultTrajectoryColumns);
+      for (const std::string& key : kTrajectoryOptionKeys)
+        if (const auto* node = t.find(key)) {
+          std::ostringstream text;
+          node->visit([&text](const auto& value) { text << value; });
+          spec.options[key] = text.str();
+        }
       spec.origin = t.origin();
       out.trajectories.push_back(std::move(spec));
     }
@@ -733,13 +913,13 @@ class Validator {
       out.images.push_back(std::move(spec));
     }
     for (const auto& t : r.tables("field")) {
-      OutputSpec spec = read_output_spec(t, kFieldKeys, kFieldFormats, "field");
-      spec.options["cell_size"] = toml_float(positive(t, "cell_size", 2.0));
-      spec.options["samples"] = fmt::format("{}", positive_integer(t, "samples", 1));
-      spec.columns = name_list(t, "fields", kFieldNames, "field", kFieldNames);
-      spec.origin = t.origin();
-      out.fields.push_back(std::move(spec));
+      out.fields.push_back(read_checked_later(t, kFieldKeys, "csv+vti", "fields"));
+      out.fields.back().options.try_emplace("cell_size", "2.0");  // as toml++ prints 2.0
     }
+    for (const auto& t : r.tables("profile"))
+      out.profiles.push_back(read_checked_later(t, kProfileKeys, "csv", "profile"));
+    for (const auto& t : r.tables("probe"))
+      out.probes.push_back(read_checked_later(t, kProbeKeys, "csv", "probe"));
     out.origin = r.origin();
   }
 

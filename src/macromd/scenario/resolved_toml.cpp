@@ -72,6 +72,7 @@ std::string bonds_text(const BondSpec& bonds) {
                   toml_float(bonds.stiffness), toml_float(bonds.damping));
   if (bonds.break_strain)
     out += fmt::format(", break_strain = {}", toml_float(*bonds.break_strain));
+  if (!bonds.join.empty()) out += fmt::format(", join = {}", toml_strings(bonds.join));
   return out + fmt::format(", exclude_lj = {} }}", bonds.exclude_lj);
 }
 
@@ -92,6 +93,16 @@ void append_outputs(std::string& out, std::string_view table, std::string_view c
     out +=
         fmt::format("{} = {}\n", columns_key,
                     single_column ? toml_string(spec.columns.at(0)) : toml_strings(spec.columns));
+    for (const auto& [key, text] : spec.options) out += fmt::format("{} = {}\n", key, text);
+  }
+}
+
+// Outputs whose options their writer checks (fields, profiles, probes): `every`, then each
+// option as written (TOML text).
+void append_checked_later(std::string& out, std::string_view table,
+                          const std::vector<OutputSpec>& specs) {
+  for (const auto& spec : specs) {
+    out += fmt::format("\n[[output.{}]]\nevery = {}\n", table, spec.every);
     for (const auto& [key, text] : spec.options) out += fmt::format("{} = {}\n", key, text);
   }
 }
@@ -131,9 +142,16 @@ std::string to_resolved_toml(const Scenario& s) {
     out += fmt::format("\n[[stage]]\nname = {}\nsteps = {}  # time {:.6g}\n", toml_string(st.name),
                        st.steps, static_cast<double>(st.steps) * sim.timestep);
     out += fmt::format("tools_move = {}\n", st.tools_move);
-    if (st.thermostat_every > 0) {
-      out += fmt::format("thermostat = {{ temperature = {}, every = {} }}\n",
-                         toml_float(st.thermostat_temperature), st.thermostat_every);
+    const std::string bodies =
+        st.thermostat_bodies.empty()
+            ? std::string()
+            : fmt::format(", bodies = {}", toml_strings(st.thermostat_bodies));
+    if (st.thermostat_type == "langevin") {
+      out += fmt::format("thermostat = {{ type = \"langevin\", temperature = {}, damping = {} }}\n",
+                         toml_float(st.thermostat_temperature), toml_float(st.thermostat_damping));
+    } else if (st.thermostat_every > 0) {
+      out += fmt::format("thermostat = {{ temperature = {}, every = {}{} }}\n",
+                         toml_float(st.thermostat_temperature), st.thermostat_every, bodies);
     }
   }
 
@@ -146,8 +164,9 @@ std::string to_resolved_toml(const Scenario& s) {
       if (b.shape) out += fmt::format("shape = {}\n", shape_text(*b.shape));
       if (b.lattice) out += fmt::format("lattice = {}\n", lattice_text(*b.lattice));
     }
-    out += fmt::format("velocity = {}\ntemperature = {}\nrole = {}\n", toml_floats(b.velocity),
-                       toml_float(b.temperature), toml_string(b.role));
+    out += fmt::format("velocity = {}\n", toml_floats(b.velocity));
+    if (b.role == "free") out += fmt::format("temperature = {}\n", toml_float(b.temperature));
+    out += fmt::format("role = {}\n", toml_string(b.role));
     if (b.role == "tool") {
       out += fmt::format("start = {}\n", toml_float(b.start));
       if (b.stop) out += fmt::format("stop = {}\n", toml_float(*b.stop));
@@ -165,12 +184,34 @@ std::string to_resolved_toml(const Scenario& s) {
     out += selection_text(d.select);
   }
 
+  for (const auto& w : s.walls) {
+    out +=
+        fmt::format("\n[[wall]]\nname = {}\naxis = \"{}\"\nposition = {}\nside = {}\nkind = {}\n",
+                    toml_string(w.name), "xyz"[w.axis], toml_float(w.position), toml_string(w.side),
+                    toml_string(w.kind));
+    if (w.kind != "reflecting") {
+      out += fmt::format("epsilon = {}\nsigma = {}\n", toml_float(w.epsilon), toml_float(w.sigma));
+      if (w.cutoff) out += fmt::format("cutoff = {}\n", toml_float(*w.cutoff));
+    }
+    out += fmt::format("velocity = {}\nstart = {}\n", toml_float(w.velocity), toml_float(w.start));
+    if (w.stop) out += fmt::format("stop = {}\n", toml_float(*w.stop));
+    if (!w.species.empty()) out += fmt::format("species = {}\n", toml_strings(w.species));
+  }
+  for (const auto& e : s.explosions) {
+    out += fmt::format("\n[[explosion]]\nname = {}\ntime = {}\nregion = {}\n", toml_string(e.name),
+                       toml_float(e.time), shape_text(e.region));
+    if (e.mode == "radial") out += fmt::format("center = {}\n", toml_floats(e.center));
+    out += fmt::format("energy = {}\nmode = {}\n", toml_float(e.energy), toml_string(e.mode));
+  }
+
   out += fmt::format("\n[output]\nthermo = {}\n", s.output.thermo);
   out += fmt::format("contact_distance = {}\nfragments = {}\n",
                      toml_float(s.output.contact_distance), s.output.fragments);
   append_outputs(out, "trajectory", "columns", s.output.trajectories, false);
   append_outputs(out, "image", "color_by", s.output.images, true);
-  append_outputs(out, "field", "fields", s.output.fields, false);
+  append_checked_later(out, "field", s.output.fields);
+  append_checked_later(out, "profile", s.output.profiles);
+  append_checked_later(out, "probe", s.output.probes);
   return out;
 }
 
