@@ -146,6 +146,9 @@ TEST_F(SweepRun, ReplicaSpreadIsZeroForAFixedSeedAndNotForVaryingSeeds) {
   EXPECT_EQ(max_zero, 0.0);
   EXPECT_GT(max_spread, 0.0);
   EXPECT_TRUE(fs::exists(fixed + "/convergence.csv"));
+  EXPECT_TRUE(fs::exists(fixed + "/0_body.tool.velocity=_0,-0.5_/fields/std/window_000000200.vti"));
+  EXPECT_TRUE(
+      fs::exists(fixed + "/0_body.tool.velocity=_0,-0.5_/fields/mean/window_000000200.vti"));
 }
 
 }  // namespace
