@@ -128,7 +128,7 @@ TEST_F(SweepRun, ReplicaSpreadIsZeroForAFixedSeedAndNotForVaryingSeeds) {
   const auto last_std = [](const std::string& value_dir) {
     std::vector<std::string> files;
     for (const auto& e : fs::directory_iterator(value_dir + "/fields/std"))
-      files.push_back(e.path().string());
+      if (e.path().extension() == ".csv") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
     return read_field_csv(files.back());
   };
