@@ -17,6 +17,7 @@
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/build_model.hpp"
+#include "macromd/engine/scenario_units.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
@@ -35,6 +36,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   prepare_from_scenario(sim,
                         scenario);  // the last input checks: nothing is written before they pass
   enable_damage_tracking(sim, scenario);
+  const std::optional<UnitsReport> units = scenario_units(scenario);
+  const double tau_si = units ? units->units.time() : 0.0;
 
   const std::string dir = options.out.empty()
                               ? (std::filesystem::path("runs") / scenario.simulation.name).string()
@@ -56,6 +59,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   manifest.start_time = utc_now_iso8601();
   manifest.particles = static_cast<std::int64_t>(particles);
   manifest.planned_steps = scenario.total_steps();
+  if (units) manifest.units = units->units;
   write_manifest(in_dir("manifest.json"), manifest);
 
   const std::int64_t last_step = sim.system().step + scenario.total_steps();
@@ -70,13 +74,14 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   auto thermo = std::make_unique<ThermoLog<D>>(scenario.output.thermo, in_dir("thermo.csv"),
                                                options.quiet ? nullptr : &std::cout);
   thermo->set_final_step(last_step);
+  thermo->set_time_unit_si(tau_si);
   for (const OutputSpec& spec : scenario.output.trajectories) {
     auto writer = make_trajectory_writer<D>(spec, dir);
     writer->set_final_step(last_step);
     sim.add_observer(std::move(writer));
   }
   for (const OutputSpec& spec : scenario.output.images) {
-    auto writer = make_image_writer<D>(spec, dir, scenario.simulation.name);
+    auto writer = make_image_writer<D>(spec, dir, scenario.simulation.name, tau_si);
     writer->set_final_step(last_step);
     sim.add_observer(std::move(writer));
   }

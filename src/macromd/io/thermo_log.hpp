@@ -9,6 +9,7 @@
 //   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
 //   and per analytic wall  wall.<name>.force_<axis>, .work, .position  (core/wall.hpp)
 //   and, when the run counts fragments, fragments, largest_fragment  (analysis/damage.hpp)
+//   and last, when the scenario has [units], time_si: the time in seconds (core/units.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
 #include <cstdio>
@@ -34,6 +35,8 @@ class ThermoLog final : public Observer<D> {
   [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
   // Printed before each table line (e.g. to clear a live progress line).
   void set_table_line_prefix(std::string prefix) { line_prefix_ = std::move(prefix); }
+  // Adds the time_si column: reduced time times `tau` (s). 0: no column.
+  void set_time_unit_si(double tau) { time_unit_si_ = tau; }
   [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools,
                                               const std::vector<Wall>& walls = {},
                                               bool fragments = false);
@@ -46,6 +49,7 @@ class ThermoLog final : public Observer<D> {
   std::int64_t rows_printed_ = 0;
   std::string line_prefix_;
   bool header_written_ = false;
+  double time_unit_si_ = 0.0;
   std::vector<Thermo<D>> history_;
 };
 
