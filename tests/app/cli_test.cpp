@@ -240,7 +240,6 @@ TEST_F(Cli, UnavailableOutputsAreRefusedBeforeAnythingIsWritten) {
        "trajectory compression: expected an integer 0 ... 9, got 12"},
       {"'output.trajectory=[{format=\"vtu\", every=10, final=true}]'",
        "trajectory format 'vtu' has no option 'final'"},
-      {"'output.trajectory=[{every=10, columns=[\"coordination\"]}]'", "not available yet"},
   };
   for (const auto& [set, message] : cases) {
     const Result r =

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "macromd/scenario/scenario.hpp"
+
 namespace macromd {
 
 struct CommonOptions {
@@ -30,6 +32,9 @@ struct RenderOptions {  // `macromd render RUN_DIR ...` (app/render_command.cpp)
 };
 
 int run_command(const RunOptions& options);
+// The body of `run` for a scenario already read (options.scenario and .sets are not looked at):
+// what `sweep` calls once per value.
+int run_loaded_scenario(const Scenario& scenario, const RunOptions& options);
 int check_command(const CommonOptions& options);
 int init_command(const CommonOptions& options, const std::string& out_file);
 // `macromd units`: the SI map of the scenario's [units]; `sizes` are particle counts for the

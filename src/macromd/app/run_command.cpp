@@ -35,6 +35,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
   prepare_from_scenario(sim,
                         scenario);  // the last input checks: nothing is written before they pass
+  enable_damage_tracking(sim, scenario);
   const std::optional<UnitsReport> units = scenario_units(scenario);
   const double tau_si = units ? units->units.time() : 0.0;
 
@@ -144,9 +145,12 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
 
 }  // namespace
 
-int run_command(const RunOptions& options) {
-  const Scenario scenario = load_with_overrides(options);
+int run_loaded_scenario(const Scenario& scenario, const RunOptions& options) {
   return with_dimension(scenario, [&]<int D>() { return run_scenario<D>(scenario, options); });
+}
+
+int run_command(const RunOptions& options) {
+  return run_loaded_scenario(load_with_overrides(options), options);
 }
 
 }  // namespace macromd

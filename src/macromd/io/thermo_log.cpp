@@ -26,7 +26,7 @@ ThermoLog<D>::~ThermoLog() {
 
 template <int D>
 std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools,
-                                     const std::vector<Wall>& walls) {
+                                     const std::vector<Wall>& walls, bool fragments) {
   std::string h =
       "step,time,n_particles,temperature,kinetic_energy,potential_energy,total_energy,pressure";
   for (int d = 0; d < D; ++d) h += fmt::format(",momentum_{}", kAxisName[d]);
@@ -40,6 +40,7 @@ std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools,
   for (const Wall& w : walls)
     h += fmt::format(",wall.{0}.force_{1},wall.{0}.work,wall.{0}.position", w.name,
                      kAxisName[w.axis]);
+  if (fragments) h += ",fragments,largest_fragment";
   return h;
 }
 
@@ -56,6 +57,7 @@ std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
   }
   for (const Wall& w : t.walls)
     r += fmt::format(",{:.15g},{:.15g},{:.15g}", w.force, w.work, w.position);
+  if (t.fragments) r += fmt::format(",{},{}", t.fragments->fragments, t.fragments->largest);
   return r;
 }
 
@@ -64,11 +66,12 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   Thermo<D> t = measure_thermo(system, *info.velocity);
   t.neighbor_rebuilds = info.neighbor_rebuilds;
   if (info.tools) t.tools = info.tools->accounts();
+  if (info.damage && info.damage->counts_fragments()) t.fragments = info.damage->fragments();
   history_.push_back(t);
   if (csv_ && !header_written_) {
     // The tool columns are known only once the engine has opened its ledger.
     const std::string si = time_unit_si_ > 0 ? ",time_si" : "";
-    std::fputs((csv_header(t.tools, t.walls) + si + "\n").c_str(), csv_);
+    std::fputs((csv_header(t.tools, t.walls, t.fragments.has_value()) + si + "\n").c_str(), csv_);
     header_written_ = true;
   }
   if (csv_) {

@@ -8,6 +8,7 @@
 //   then per tool  tool.<name>.force_x, .force_y[, .force_z], .work, .travel, .penetration
 //   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
 //   and per analytic wall  wall.<name>.force_<axis>, .work, .position  (core/wall.hpp)
+//   and, when the run counts fragments, fragments, largest_fragment  (analysis/damage.hpp)
 //   and last, when the scenario has [units], time_si: the time in seconds (core/units.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
@@ -37,7 +38,8 @@ class ThermoLog final : public Observer<D> {
   // Adds the time_si column: reduced time times `tau` (s). 0: no column.
   void set_time_unit_si(double tau) { time_unit_si_ = tau; }
   [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools,
-                                              const std::vector<Wall>& walls = {});
+                                              const std::vector<Wall>& walls = {},
+                                              bool fragments = false);
   [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
 
  private:

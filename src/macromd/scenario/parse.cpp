@@ -75,8 +75,10 @@ const Names kTrajectoryKeys = {"format", "every", "columns"};
 const Names kTrajectoryOptionKeys = {"file", "compression", "final"};
 const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
                                   "velocity", "force",   "kinetic_energy", "potential_energy",
-                                  "speed",    "virial",  "coordination"};
+                                  "speed",    "virial",  "coordination",   "damage"};
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
+// [output] keys of the contact analysis (analysis/damage.hpp, docs/fields.md).
+const Names kContactKeys = {"contact_distance", "fragments"};
 const Names kImageFormats = {"png"};
 const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
 // Image keys that the renderer checks itself (docs/rendering.md): passed on as TOML text.
@@ -862,10 +864,14 @@ class Validator {
       return;
     }
     const TableReader r = root_.sub("output", "[output]");
-    r.allow_only(kOutputKeys);
+    Names output_keys = kOutputKeys;
+    output_keys.insert(output_keys.end(), kContactKeys.begin(), kContactKeys.end());
+    r.allow_only(output_keys);
     out.thermo = r.integer("thermo").value_or(out.thermo);
     r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
             "0 logs only the first and last step");
+    out.contact_distance = positive(r, "contact_distance", out.contact_distance);
+    out.fragments = r.boolean("fragments").value_or(out.fragments);
     for (const auto& t : r.tables("trajectory")) {
       Names keys = kTrajectoryKeys;
       keys.insert(keys.end(), kTrajectoryOptionKeys.begin(), kTrajectoryOptionKeys.end());
