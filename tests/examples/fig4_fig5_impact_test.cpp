@@ -47,6 +47,8 @@ TEST(Fig5ToolVelocity, SameDepthCostsMoreWorkAtHigherToolSpeed) {
         tmp.path() / fmt::format("v{}", k));
     EXPECT_NEAR(run.last("tool.tool.travel"), 20.0, 1e-9);
     work.push_back(run.last("tool.tool.work"));
+    EXPECT_TRUE(std::filesystem::exists(
+        run.dir + fmt::format("/fields/velocity/speed_{:09d}.png", 1000 + 4000 / k)));
     if (k != 1) continue;
     // The squeeze lowers the slab under the tool by the tool's travel: every slab particle
     // below the tool's footprint (x 62.2-72.2) is beneath the tool's bottom, 50 - 20 = 30

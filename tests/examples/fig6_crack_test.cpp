@@ -55,6 +55,8 @@ TEST(Fig6Crack, SlabCracksUnderTheToolAndNowhereElse) {
       100 * centre_fraction, centre, 100 * far_fraction, far);
   EXPECT_GT(centre_fraction, 0.04);
   EXPECT_LT(far_fraction, 0.01);
+  // The pictures are coloured by the damage the engine tracked.
+  EXPECT_TRUE(std::filesystem::exists(run.dir + "/images/frame_000002500.png"));
 }
 
 }  // namespace

@@ -340,7 +340,7 @@ TEST(ImageOptions, BadValuesAreInputErrorsAtTheirKey) {
   expect_error(image_spec("species", {{"size", "[800]"}}), "size", "[width, height]");
   expect_error(image_spec("species", {{"size", "[800.5, 600]"}}), "size", "two integers");
   expect_error(image_spec("temperature"), "color_by", "unknown colour quantity 'temperature'");
-  expect_error(image_spec("coordination"), "color_by", "not available for images yet");
+  expect_error(image_spec("damge"), "color_by", "unknown colour quantity 'damge'");
   expect_error(image_spec("species", {{"view", "[0, 0, 10]"}}), "view", "got 3 values");
   expect_error(image_spec("species", {{"view", "[10, 0, 0, 10]"}}), "view", "x_lo < x_hi");
   expect_error(image_spec("species", {{"view", "[0, 0, \"a\", 10]"}}), "view", "finite numbers");

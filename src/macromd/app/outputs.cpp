@@ -37,6 +37,9 @@ void enable_damage_tracking(Simulation<D>& sim, const Scenario& scenario) {
   bool wanted = out.fragments;
   for (const OutputSpec& spec : out.trajectories)
     wanted = wanted || needs_contacts(parse_trajectory_columns(spec.columns, spec.origin));
+  for (const OutputSpec& spec : out.images)
+    wanted = wanted || (!spec.columns.empty() && (spec.columns.front() == "coordination" ||
+                                                  spec.columns.front() == "damage"));
   if (!wanted) return;
   try {
     sim.track_damage(out.contact_distance, out.fragments);

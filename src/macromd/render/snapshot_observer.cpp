@@ -19,9 +19,8 @@ namespace {
 const std::vector<std::string> kKnownKeys = {
     "colormap",        "size",  "view", "view_direction", "slice", "range", "scale_bar", "title",
     "highlight_tools", "movie", "fps",  "directory"};
-const std::vector<std::string> kColorBy = {"species", "group", "speed", "kinetic_energy",
-                                           "potential_energy"};
-const std::vector<std::string> kPlannedColorBy = {"coordination"};
+const std::vector<std::string> kColorBy = {
+    "species", "group", "speed", "kinetic_energy", "potential_energy", "coordination", "damage"};
 const std::vector<std::string> kAxes = {"x", "y", "z"};
 constexpr int kMinSize = 16;
 constexpr int kMaxSize = 16384;  // 1 GiB of pixels at most; cairo's own limit is 32767
@@ -118,10 +117,6 @@ ImageSettings read_image_settings(const OutputSpec& spec, int dimension) {
     options.fail("color_by",
                  fmt::format("expected one colour quantity, got {}", spec.columns.size()));
   if (!spec.columns.empty()) out.color_by = spec.columns.front();
-  if (std::find(kPlannedColorBy.begin(), kPlannedColorBy.end(), out.color_by) !=
-      kPlannedColorBy.end())
-    options.fail("color_by", fmt::format("'{}' is not available for images yet", out.color_by),
-                 fmt::format("available: {}", join(kColorBy)));
   if (std::find(kColorBy.begin(), kColorBy.end(), out.color_by) == kColorBy.end())
     options.fail("color_by", fmt::format("unknown colour quantity '{}'", out.color_by),
                  suggestion_hint(out.color_by, kColorBy, "expected one of"));
@@ -271,6 +266,12 @@ void SnapshotObserver<D>::observe(const System<D>& system, const StepInfo<D>& in
     for (const Group<D>& g : system.groups) frame.category_names.push_back(g.name);
   } else if (by == "potential_energy") {
     frame.value = std::span(p.pe.data(), std::min(n, p.pe.size()));
+  } else if (by == "coordination" || by == "damage") {
+    // Tracked by the engine whenever an image asks for it (app/outputs.cpp).
+    if (info.damage == nullptr || info.damage->step() != system.step)
+      throw std::logic_error("image: coordination or damage asked for, but not tracked");
+    const auto& values = by == "damage" ? info.damage->damage() : info.damage->coordination();
+    frame.value = std::span(values.data(), std::min(n, values.size()));
   } else {
     // Whole-step velocities when the engine gives them (it does on due steps of an observer
     // that needs state); the stored half-step ones otherwise.
