@@ -110,6 +110,15 @@ TEST(SweepCommand, SetListsSplitAtCommasOutsideBrackets) {
   EXPECT_THROW((void)parse_set_list("box.hi"), InputError);
   EXPECT_THROW((void)parse_set_list("box.hi=1,,2"), InputError);
   EXPECT_EQ(sweep_entry_name(1, {l}), "1_box.hi=_120,80_");
+  // Many zipped lists would make a name the file system refuses: the first list names it.
+  std::vector<SetList> many;
+  for (const char* key : {"body.base.shape.hi", "body.slab.shape.hi", "body.tool.shape.lo",
+                          "body.tool.shape.hi", "body.tool.velocity"})
+    many.push_back(parse_set_list(std::string(key) + "=[47.040000000000006,16.799999999999997]"));
+  EXPECT_EQ(sweep_entry_name(0, many),
+            "0_body.base.shape.hi=_47.040000000000006,16.799999999999997_");
+  many.front() = parse_set_list("box.hi=[" + std::string(200, '1') + ",1]");
+  EXPECT_EQ(sweep_entry_name(0, many).size(), 120u);
 }
 
 TEST(SweepCommand, ConvergenceTableAndPlotOfSuccessiveValues) {

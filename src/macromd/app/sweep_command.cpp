@@ -134,8 +134,15 @@ SetList parse_set_list(const std::string& argument) {
 }
 
 std::string sweep_entry_name(std::size_t i, const std::vector<SetList>& lists) {
+  // File systems refuse names beyond 255 bytes: with many zipped lists (a size series sets the
+  // box, every body and the tool velocity together) only the first list names the directory,
+  // and a long value is cut; the index keeps every name unique.
+  constexpr std::size_t kLongest = 120;
   std::string name = fmt::format("{}", i);
   for (const SetList& l : lists) name += fmt::format("_{}={}", l.key, l.values[i]);
+  if (name.size() > kLongest && !lists.empty())
+    name = fmt::format("{}_{}={}", i, lists.front().key, lists.front().values[i]);
+  if (name.size() > kLongest) name.resize(kLongest);
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c)) &&
         std::string("._-=,+").find(c) == std::string::npos)

@@ -84,8 +84,8 @@ const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
 // Image keys that the renderer checks itself (docs/rendering.md): passed on as TOML text.
 const Names kRendererKeys = {"view",  "view_direction",  "slice", "range", "scale_bar",
                              "title", "highlight_tools", "movie", "fps",   "directory"};
-const Names kColorBy = {"species",          "group",       "speed", "kinetic_energy",
-                        "potential_energy", "coordination"};
+const Names kColorBy = {"species",          "group",        "speed", "kinetic_energy",
+                        "potential_energy", "coordination", "damage"};
 const Names kColormaps = {"viridis", "magma", "diverging"};
 // Cell-averaged outputs (docs/fields.md): the parser checks the keys and `every`; the values
 // are passed on as TOML text and checked by app/field_settings.cpp, which knows the box.
