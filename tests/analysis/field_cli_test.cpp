@@ -10,6 +10,7 @@
 #include <string>
 
 #include "analysis/field_test_systems.hpp"
+#include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {
@@ -17,23 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-Result macromd(const std::string& arguments) {
-  const std::string command =
-      std::string("OMP_NUM_THREADS=1 ") + MACROMD_BINARY + " " + arguments + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using macromd::testing::Result;
+Result macromd(const std::string& arguments) { return macromd::testing::run_macromd(arguments); }
 
 const char* kScenario = R"(
 [simulation]

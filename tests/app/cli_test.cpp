@@ -12,27 +12,14 @@
 #include <sstream>
 #include <string>
 
+#include "support/run_macromd.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result macromd(const std::string& arguments) {
-  const std::string command =
-      std::string("OMP_NUM_THREADS=1 ") + MACROMD_BINARY + " " + arguments + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using macromd::testing::Result;
+Result macromd(const std::string& arguments) { return macromd::testing::run_macromd(arguments); }
 
 std::string read_file(const fs::path& path) {
   std::ifstream in(path);

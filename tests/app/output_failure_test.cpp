@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {
@@ -26,22 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result macromd(const std::string& arguments) {
-  Result result;
-  std::FILE* pipe = popen((std::string(MACROMD_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, got);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testing::Result;
+Result macromd(const std::string& arguments) { return testing::run_macromd(arguments); }
 
 const fs::path kBad = fs::path(MACROMD_TEST_DATA) / "bad_outputs";
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "macromd/io/extxyz.hpp"
+#include "support/run_macromd.hpp"
 
 namespace macromd::testing {
 
@@ -72,18 +73,14 @@ inline std::map<std::string, std::vector<double>> read_field_csv(const std::stri
 // side by side). Fails the test, with the program's output, if the run does not succeed.
 inline ExampleRun run_example(const std::string& name, const std::string& arguments,
                               const std::filesystem::path& out) {
-  const std::string command =
-      fmt::format("OMP_NUM_THREADS=1 {} run {}/examples/{}.toml --out {} --force --quiet {} 2>&1",
-                  MACROMD_BINARY, MACROMD_SOURCE_DIR, name, out.string(), arguments);
-  std::string output;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (pipe && std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  EXPECT_EQ(status, 0) << command << "\n" << output;
+  const std::string arguments_all =
+      fmt::format("run {}/examples/{}.toml --out {} --force --quiet {}", MACROMD_SOURCE_DIR, name,
+                  out.string(), arguments);
+  const Result result = run_macromd(arguments_all);
+  EXPECT_EQ(result.status, 0) << arguments_all << "\n" << result.output;
   ExampleRun run;
   run.dir = out.string();
-  if (status != 0) return run;
+  if (result.status != 0) return run;
   run.thermo = read_thermo_csv((out / "thermo.csv").string());
   if (std::filesystem::exists(out / "trajectory.extxyz"))
     run.frames = read_extxyz((out / "trajectory.extxyz").string());

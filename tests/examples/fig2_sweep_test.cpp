@@ -40,15 +40,12 @@ TEST(Fig2Sweep, ThreeSizesGiveAFiniteConvergenceTable) {
   args += set_list("body.tool.velocity", [&](double s) { return vec(0.0, -s); });
   const std::string out = (tmp.path() / "sweep").string();
   const std::string command = fmt::format(
-      "OMP_NUM_THREADS=1 {} sweep {}/examples/fig2-squeeze.toml {} --out {} "
-      "--set stage.settle.steps=500 --set stage.squeeze.steps=1500 "
-      "--set output.image.0.movie=false 2>&1",
-      MACROMD_BINARY, MACROMD_SOURCE_DIR, args, out);
-  std::string output;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (pipe && std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  ASSERT_EQ(pipe ? pclose(pipe) : -1, 0) << command << "\n" << output;
+      "sweep {}/examples/fig2-squeeze.toml {} --out {} --set stage.settle.steps=500 "
+      "--set stage.squeeze.steps=1500 --set output.image.0.movie=false",
+      MACROMD_SOURCE_DIR, args, out);
+  const Result result = run_macromd(command);
+  const std::string& output = result.output;
+  ASSERT_EQ(result.status, 0) << command << "\n" << output;
 
   std::ifstream table(out + "/convergence.csv");
   ASSERT_TRUE(table) << output;
