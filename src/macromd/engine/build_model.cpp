@@ -223,8 +223,8 @@ std::vector<Bond> make_bonds(const Scenario& scenario, const BodySection& body,
       bond_neighbours(system.particles, first, last, system.box, reach, prototype);
   for (const std::string& other : spec.join) {
     const auto [other_first, other_last] = ranges.at(other);
-    std::vector<Bond> across = bond_across(system.particles, first, last, other_first,
-                                           other_last, system.box, reach, prototype);
+    std::vector<Bond> across = bond_across(system.particles, first, last, other_first, other_last,
+                                           system.box, reach, prototype);
     if (across.empty())
       throw InputError(fmt::format("body '{}' joins body '{}', but no particle of one is within "
                                    "{:.4g} (factor {} x spacing {:.4g}) of the other",
@@ -350,8 +350,7 @@ Explosion<D> make_explosion(const ExplosionSection& e, int index, const System<D
                     "would stop as unstable",
                     e.name, e.energy, fastest, fastest * sim.timestep, sim.timestep, limit),
         e.origin.of("energy"),
-        fmt::format("use a timestep below {:.3g}, a larger skin, or less energy",
-                    limit / fastest));
+        fmt::format("use a timestep below {:.3g}, a larger skin, or less energy", limit / fastest));
   return blast;
 }
 
@@ -476,9 +475,8 @@ Model<D> build_model(const Scenario& scenario) {
                                     [](const Wall& w) { return w.kind != WallKind::kReflecting; });
   if (lj_walls) model.forces.add(std::make_unique<WallForce<D>>());
   for (std::size_t e = 0; e < scenario.explosions.size(); ++e)
-    model.explosions.push_back(
-        make_explosion<D>(scenario.explosions[e], static_cast<int>(e), system,
-                          scenario.simulation));
+    model.explosions.push_back(make_explosion<D>(scenario.explosions[e], static_cast<int>(e),
+                                                 system, scenario.simulation));
   model.settings.seed = scenario.simulation.seed;
   model.settings.dt = scenario.simulation.timestep;
   model.settings.skin = scenario.simulation.skin;

@@ -28,8 +28,8 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage", "box",       "species", "pair",  "body",
-                         "gravity",    "drag",  "wall",      "explosion", "output", "units"};
+const Names kSections = {"simulation", "stage", "box",  "species",   "pair",   "body",
+                         "gravity",    "drag",  "wall", "explosion", "output", "units"};
 const Names kSimulationKeys = {"name",
                                "dimension",
                                "seed",
@@ -47,8 +47,7 @@ const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
 const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
 const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",        "velocity",
                          "temperature", "role",    "start", "stop",    "allow_overlap", "bonds"};
-const Names kBondKeys = {"factor",     "stiffness", "damping",
-                         "break_strain", "exclude_lj", "join"};
+const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj", "join"};
 const Names kGravityKeys = {"g", "species", "bodies"};
 const Names kDragKeys = {"gamma", "species", "bodies"};
 const Names kWallKeys = {"name",  "axis",   "position", "side",  "kind", "epsilon",

@@ -38,7 +38,7 @@ template <int D>
 template <int D>
 [[nodiscard]] std::vector<Bond> bond_across(const Particles<D>& particles, std::size_t first,
                                             std::size_t last, std::size_t other_first,
-                                            std::size_t other_last, const Box<D>& box,
-                                            double reach, const Bond& prototype);
+                                            std::size_t other_last, const Box<D>& box, double reach,
+                                            const Bond& prototype);
 
 }  // namespace macromd
