@@ -22,17 +22,7 @@ If ASE refuses the file, prints `error <type>: <message>` and exits with status 
 """
 import sys
 
-
-def words(values):
-    out = []
-    for v in values:
-        if isinstance(v, float) or type(v).__name__.startswith('float'):
-            out.append(repr(float(v)))
-        elif type(v).__name__ in ('bool', 'bool_'):
-            out.append('T' if v else 'F')
-        else:
-            out.append(str(v))
-    return ' '.join(out)
+from ase_words import words
 
 
 def main():
