@@ -42,7 +42,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   const std::string dir = options.out.empty()
                               ? (std::filesystem::path("runs") / scenario.simulation.name).string()
                               : options.out;
-  create_run_directory(dir, options.force);
+  std::vector<std::string> inputs = {scenario.file};
+  for (const BodySection& body : scenario.bodies)
+    if (body.import) inputs.push_back(body.import->resolved_file);
+  const RunDirectory held =
+      RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs);
   const auto in_dir = [&dir](const char* file) {
     return (std::filesystem::path(dir) / file).string();
   };

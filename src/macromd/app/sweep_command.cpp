@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "macromd/analysis/field_compare.hpp"
@@ -251,7 +252,18 @@ int sweep_command(const SweepOptions& options) {
         {}, "a sweep compares cell-averaged fields; add an [[output.field]]");
   if (!numeric)
     for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<double>(i);
-  create_run_directory(out, options.force);
+  std::vector<std::string> inputs = {options.scenario};
+  for (const BodySection& body : planned.front().scenario.bodies)
+    if (body.import) inputs.push_back(body.import->resolved_file);
+  const RunDirectory held =
+      RunDirectory::create(out, options.force, RunDirectoryKind::kSweep, inputs);
+  write_file_atomically((fs::path(out) / kSweepMarkerName).string(),
+                        nlohmann::ordered_json{{"program", "macromd"},
+                                               {"kind", "sweep"},
+                                               {"command_line", options.command_line},
+                                               {"runs", planned.size()}}
+                                .dump(2) +
+                            "\n");
 
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t r = 0; r < planned.size(); ++r) {
