@@ -1,5 +1,6 @@
-// examples/fig12-soft-hard-wall.toml at its own size (1656 particles): the projectile goes
-// through the soft wall, and the hard wall (2 epsilon, nothing else changed) stops it more.
+// examples/fig12-soft-hard-wall.toml at its own size (3.4e3 particles): both walls in one run,
+// side by side; the projectile goes through the soft wall, and the hard wall (2 epsilon,
+// nothing else changed) stops its projectile more.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,20 +13,20 @@ namespace {
 
 TEST(Fig12SoftHardWall, HardWallSlowsTheProjectileMoreThanTheSoftOne) {
   TempDir tmp;
-  const ExampleRun soft = run_example("fig12-soft-hard-wall", "", tmp.path() / "soft");
-  const ExampleRun hard =
-      run_example("fig12-soft-hard-wall", "--set species.wall.epsilon=2", tmp.path() / "hard");
-  ASSERT_EQ(soft.frames.size(), 2u);
-  ASSERT_EQ(hard.frames.size(), 2u);
-  EXPECT_EQ(soft.last("lost"), 0.0);
+  const ExampleRun run = run_example("fig12-soft-hard-wall", "", tmp.path() / "run");
+  ASSERT_EQ(run.frames.size(), 2u);
+  EXPECT_EQ(run.last("lost"), 0.0);
+  const XyzFrame& first = run.frames.front();
+  const XyzFrame& last = run.frames.back();
 
-  const double start_y = group_mean(soft.frames.front(), "projectile", "pos", 1);
-  const double start_vy = group_mean(soft.frames.front(), "projectile", "velo", 1);
+  const double start_y = group_mean(first, "projectile_soft", "pos", 1);
+  const double start_vy = group_mean(first, "projectile_soft", "velo", 1);
   EXPECT_NEAR(start_vy, -3.0, 1e-12);
-  const double soft_y = group_mean(soft.frames.back(), "projectile", "pos", 1);
-  const double hard_y = group_mean(hard.frames.back(), "projectile", "pos", 1);
-  const double soft_vy = group_mean(soft.frames.back(), "projectile", "velo", 1);
-  const double hard_vy = group_mean(hard.frames.back(), "projectile", "velo", 1);
+  EXPECT_NEAR(group_mean(first, "projectile_hard", "pos", 1), start_y, 1e-9);
+  const double soft_y = group_mean(last, "projectile_soft", "pos", 1);
+  const double hard_y = group_mean(last, "projectile_hard", "pos", 1);
+  const double soft_vy = group_mean(last, "projectile_soft", "velo", 1);
+  const double hard_vy = group_mean(last, "projectile_hard", "velo", 1);
   std::printf("projectile: start y %.2f; soft wall: y %.2f vy %.3f; hard wall: y %.2f vy %.3f\n",
               start_y, soft_y, soft_vy, hard_y, hard_vy);
 

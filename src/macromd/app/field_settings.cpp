@@ -134,7 +134,7 @@ FieldOutputSettings read_field_settings(const OutputSpec& spec, const Scenario& 
   OutputOptions o(spec, label_of(spec, "field", "fields"));
   allow_only(o, spec,
              {"name", "samples", "min_samples", "fields", "cell_size", "images", "arrows",
-              "colormap", "size", "slice_axis", "slice_position"});
+              "colormap", "size", "slice_axis", "slice_position", "range"});
   FieldOutputSettings out;
   const Common c = read_common(o, spec, scenario, "fields");
   out.name = c.name;
@@ -192,6 +192,12 @@ FieldOutputSettings read_field_settings(const OutputSpec& spec, const Scenario& 
              suggestion_hint(*map, names, "expected one of"));
     }
     m.colormap = *map;
+  }
+  if (o.has("range")) {
+    const auto range = *o.numbers("range", 2);
+    o.check(range[0] < range[1], "range",
+            fmt::format("expected [min, max] with min < max, got [{}, {}]", range[0], range[1]));
+    m.range = std::array<double, 2>{range[0], range[1]};
   }
   if (o.has("size")) {
     const auto size = *o.numbers("size", 2);

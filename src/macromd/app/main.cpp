@@ -133,9 +133,10 @@ int main(int argc, char** argv) {
   sweep_cmd
       ->add_option("--set-list", sweep.set_lists,
                    "key=v1,v2,... one run per value; several lists are zipped (repeatable)")
-      ->required()
       ->take_all()
       ->allow_extra_args(false);
+  sweep_cmd->add_option("--series", sweep.series,
+                        "run the scenario's own [[sweep]] of this name instead of --set-list");
   sweep_cmd->add_option("--set", sweep.sets, "override a scenario key for every run (repeatable)")
       ->take_all()
       ->allow_extra_args(false);

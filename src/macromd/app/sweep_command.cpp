@@ -4,9 +4,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -17,11 +19,15 @@
 #include "macromd/app/outputs.hpp"
 #include "macromd/app/run_directory.hpp"
 #include "macromd/app/scenario_loading.hpp"
+#include "macromd/app/sweep_curves.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/field_csv_reader.hpp"
 #include "macromd/io/field_vti.hpp"
 #include "macromd/render/line_plot.hpp"
+#include "macromd/render/panel.hpp"
+#include "macromd/scenario/suggest.hpp"
+#include "macromd/scenario/toml_text.hpp"
 
 namespace macromd {
 namespace {
@@ -99,7 +105,174 @@ void write_spread(const std::string& value_dir, int replicas, const std::string&
   return out;
 }
 
+// One run of the sweep: its scenario with the overrides applied, and its run directory.
+struct Planned {
+  Scenario scenario;
+  std::string dir;
+};
+
+// The folder of each run that holds the panel's frames.
+constexpr const char* kPanelDirectory = "panel";
+
+[[nodiscard]] SweepSection find_series(const Scenario& scenario, const std::string& name) {
+  std::vector<std::string> names;
+  for (const SweepSection& s : scenario.sweeps) {
+    if (s.name == name) return s;
+    names.push_back(s.name);
+  }
+  if (names.empty())
+    throw InputError(fmt::format("--series {}: {} declares no [[sweep]]", name, scenario.file), {},
+                     "declare one: [[sweep]] name = \"...\" with a [sweep.set] table of lists");
+  throw InputError(fmt::format("--series {}: {} has no sweep of that name", name, scenario.file),
+                   {}, suggestion_hint(name, names, "its sweeps"));
+}
+
+// Adds to every 2D run an image output of its last frame, drawn like the scenario's first
+// [[output.image]] (or coloured by species) in a window of the largest box's size, centred in
+// x on the run's box and standing on its floor: every panel has the same pixels per sigma.
+// Returns false (no panel) for 3D scenarios.
+[[nodiscard]] bool add_panel_images(std::vector<Planned>& planned, int copies,
+                                    const std::vector<std::string>& labels) {
+  if (planned.front().scenario.simulation.dimension != 2) return false;
+  const auto extent = [](const Scenario& s, int a) {
+    const double lo = s.box.lo.empty() ? 0.0 : s.box.lo[a];
+    return std::pair{lo, s.box.hi[a]};
+  };
+  double width = 0.0, height = 0.0;
+  for (const Planned& p : planned) {
+    const auto [x0, x1] = extent(p.scenario, 0);
+    const auto [y0, y1] = extent(p.scenario, 1);
+    width = std::max(width, x1 - x0);
+    height = std::max(height, y1 - y0);
+  }
+  for (std::size_t r = 0; r < planned.size(); ++r) {
+    Scenario& s = planned[r].scenario;
+    OutputSpec spec;
+    if (!s.output.images.empty()) {
+      spec = s.output.images.front();
+    } else {
+      spec.format = "png";
+      spec.columns = {"species"};
+      spec.options["colormap"] = toml_string("viridis");
+      spec.options["size"] = "[960, 640]";
+      spec.origin = s.output.origin;
+    }
+    const auto [x0, x1] = extent(s, 0);
+    const auto [y0, y1] = extent(s, 1);
+    const double cx = 0.5 * (x0 + x1);
+    spec.every = std::max<std::int64_t>(s.total_steps(), 1);
+    spec.options["directory"] = toml_string(kPanelDirectory);
+    spec.options["movie"] = "false";
+    spec.options["title"] = toml_string(labels[r / static_cast<std::size_t>(copies)]);
+    spec.options["view"] = toml_floats({cx - 0.5 * width, y0, cx + 0.5 * width, y0 + height});
+    s.output.images.push_back(std::move(spec));
+  }
+  return true;
+}
+
+// The last PNG (by name: frame_<step>.png) in `dir`.
+[[nodiscard]] std::string last_png(const fs::path& dir) {
+  std::string last;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".png" && entry.path().string() > last)
+      last = entry.path().string();
+  if (last.empty()) throw RunError(fmt::format("no frame in {}", dir.string()));
+  return last;
+}
+
+[[nodiscard]] std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false;
+  for (const char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+      cell += c;
+    } else if (c == ',' && !quoted) {
+      cells.push_back(cell);
+      cell.clear();
+    } else if (c != '\r') {
+      cell += c;
+    }
+  }
+  cells.push_back(cell);
+  return cells;
+}
+
+// The header and the last row of a CSV file whose metadata lines start with '#'; empty when
+// the file does not exist or has no row.
+[[nodiscard]] std::pair<std::vector<std::string>, std::vector<std::string>> last_row(
+    const fs::path& path) {
+  std::ifstream in(path);
+  std::string line, header, last;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header.empty()) {
+      header = line;
+    } else {
+      last = line;
+    }
+  }
+  if (header.empty() || last.empty()) return {};
+  return {csv_cells(header), csv_cells(last)};
+}
+
+[[nodiscard]] std::string quoted_csv(const std::string& s) {
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 }  // namespace
+
+void write_sweep_summary(const std::string& dir, const std::vector<std::string>& runs,
+                         const std::vector<std::string>& keys,
+                         const std::vector<std::vector<std::string>>& values,
+                         const std::vector<double>& x, int copies) {
+  // Columns in the order first seen over the runs, so that a probe or thermo column that only
+  // some runs have still gets its place (empty where a run lacks it).
+  std::vector<std::string> columns;
+  std::vector<std::map<std::string, std::string>> rows(runs.size());
+  const auto add = [&](std::size_t r, const std::string& name, const std::string& value) {
+    if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
+    rows[r][name] = value;
+  };
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const auto [header, row] = last_row(fs::path(runs[r]) / "thermo.csv");
+    for (std::size_t c = 0; c < header.size() && c < row.size(); ++c) add(r, header[c], row[c]);
+    const fs::path probes = fs::path(runs[r]) / "probes";
+    if (!fs::is_directory(probes)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(probes))
+      if (entry.path().extension() == ".csv") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      const auto [ph, pr] = last_row(f);
+      for (std::size_t c = 0; c < ph.size() && c < pr.size(); ++c)
+        add(r, fmt::format("probe.{}.{}", f.stem().string(), ph[c]), pr[c]);
+    }
+  }
+  std::string out = "run,replica";
+  for (const std::string& k : keys) out += "," + quoted_csv(k);
+  out += ",x";
+  for (const std::string& c : columns) out += "," + quoted_csv(c);
+  out += "\n";
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    out += quoted_csv(fs::relative(runs[r], dir).generic_string());
+    out += fmt::format(",{}", copies > 1 ? static_cast<int>(r % copies) : 0);
+    for (const std::string& v : values[r]) out += "," + quoted_csv(v);
+    out += fmt::format(",{}", x[r]);
+    for (const std::string& c : columns) {
+      const auto it = rows[r].find(c);
+      out += "," + (it == rows[r].end() ? std::string() : quoted_csv(it->second));
+    }
+    out += "\n";
+  }
+  write_file_atomically((fs::path(dir) / "summary.csv").string(), out);
+}
+
+namespace {}  // namespace
 
 SetList parse_set_list(const std::string& argument) {
   const auto eq = argument.find('=');
@@ -188,10 +361,23 @@ std::vector<ConvergenceRow> write_sweep_results(const std::string& dir,
 }
 
 int sweep_command(const SweepOptions& options) {
-  if (options.set_lists.empty())
-    throw InputError("sweep needs at least one --set-list key=value1,value2,...");
+  if (options.set_lists.empty() && options.series.empty())
+    throw InputError("sweep needs --series NAME or at least one --set-list key=value1,value2,...");
+  if (!options.set_lists.empty() && !options.series.empty())
+    throw InputError("sweep: give --series or --set-list, not both");
   std::vector<SetList> lists;
   for (const std::string& a : options.set_lists) lists.push_back(parse_set_list(a));
+  std::vector<double> declared_x, curve_divisor;
+  std::string declared_x_label;
+  std::vector<std::string> curves;
+  if (!options.series.empty()) {
+    const SweepSection series = find_series(load_with_overrides(options), options.series);
+    for (const SweepList& l : series.sets) lists.push_back({l.key, l.values});
+    declared_x = series.x;
+    declared_x_label = series.x_label;
+    curves = series.curves;
+    curve_divisor = series.curve_divisor;
+  }
   const std::size_t n = lists.front().values.size();
   for (const SetList& l : lists)
     if (l.values.size() != n)
@@ -210,10 +396,6 @@ int sweep_command(const SweepOptions& options) {
   // the list stops the sweep before it has spent anything.
   const int copies = std::max(options.replicas, 1);
   const bool fixed_seed = seed_is_set(options.sets);
-  struct Planned {
-    Scenario scenario;
-    std::string dir;
-  };
   std::vector<Planned> planned;
   std::vector<std::string> value_dirs, labels;
   std::vector<double> x;
@@ -246,12 +428,15 @@ int sweep_command(const SweepOptions& options) {
                              : value_dir});
     }
   }
-  if (planned.front().scenario.output.fields.empty())
-    throw InputError(
-        fmt::format("{}: the scenario has no field output ([[output.field]])", options.scenario),
-        {}, "a sweep compares cell-averaged fields; add an [[output.field]]");
+  // The field convergence table needs a field output; the summary and the panel do not.
+  const bool has_fields = !planned.front().scenario.output.fields.empty();
   if (!numeric)
     for (std::size_t i = 0; i < n; ++i) x[i] = static_cast<double>(i);
+  if (!declared_x.empty()) {
+    x = declared_x;
+    numeric = true;
+  }
+  const bool panel = add_panel_images(planned, copies, labels);
   std::vector<std::string> inputs = {options.scenario};
   for (const BodySection& body : planned.front().scenario.bodies)
     if (body.import) inputs.push_back(body.import->resolved_file);
@@ -285,8 +470,46 @@ int sweep_command(const SweepOptions& options) {
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
 
-  const std::string x_label =
+  std::string x_label =
       numeric ? lists.front().key : fmt::format("{} (value number)", lists.front().key);
+  if (!declared_x_label.empty()) x_label = declared_x_label;
+
+  std::vector<std::string> runs, keys;
+  std::vector<std::vector<std::string>> values;
+  std::vector<double> run_x;
+  for (const SetList& l : lists) keys.push_back(l.key);
+  for (std::size_t r = 0; r < planned.size(); ++r) {
+    runs.push_back(planned[r].dir);
+    std::vector<std::string> v;
+    for (const SetList& l : lists) v.push_back(l.values[r / copies]);
+    values.push_back(std::move(v));
+    run_x.push_back(x[r / copies]);
+  }
+  write_sweep_summary(out, runs, keys, values, run_x, copies);
+  if (panel) {
+    std::vector<std::string> frames;
+    for (std::size_t r = 0; r < planned.size(); r += copies)
+      frames.push_back(last_png(fs::path(planned[r].dir) / kPanelDirectory));
+    write_file_atomically((fs::path(out) / "panel.png").string(), compose_panels_png(frames));
+  }
+  if (!curves.empty()) {
+    std::vector<std::string> first_replicas;
+    for (std::size_t r = 0; r < planned.size(); r += copies)
+      first_replicas.push_back(planned[r].dir);
+    for (const CurveDifference& d :
+         write_curve_convergence(out, first_replicas, labels, x, curves, curve_divisor))
+      fmt::print("curve {:<24} {:<22} -> {:<22} L2 {:>10.4g}  relative {:>8.4g}\n", d.column,
+                 d.from, d.to, d.l2, d.relative_l2);
+  }
+  if (!has_fields) {
+    fmt::print(
+        "sweep: {} runs in {:.1f} s; {}/summary.csv{} (no [[output.field]]: no "
+        "convergence table)\n",
+        planned.size(),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), out,
+        panel ? ", panel.png" : "");
+    return 0;
+  }
   const std::vector<ConvergenceRow> rows =
       write_sweep_results(out, value_dirs, labels, x, options.replicas, options.name, x_label);
   fmt::print("{:<18} {:<18} {:<22} {:>8} {:>12} {:>12} {:>12}\n", "from", "to", "field", "cells",
@@ -294,8 +517,10 @@ int sweep_command(const SweepOptions& options) {
   for (const ConvergenceRow& c : rows)
     fmt::print("{:<18} {:<18} {:<22} {:>8} {:>12.5g} {:>12.5g} {:>12.5g}\n", c.from, c.to, c.field,
                c.cells, c.l1, c.l2, c.linf);
-  fmt::print("sweep: {} runs in {:.1f} s; {}/convergence.csv, convergence.png{}\n", planned.size(),
+  fmt::print("sweep: {} runs in {:.1f} s; {}/summary.csv, convergence.csv, convergence.png{}{}\n",
+             planned.size(),
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), out,
+             panel ? ", panel.png" : "",
              options.replicas >= 2 ? ", and mean/std maps in each value's fields/" : "");
   return 0;
 }

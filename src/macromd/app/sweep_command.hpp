@@ -12,6 +12,7 @@ namespace macromd {
 
 struct SweepOptions : CommonOptions {
   std::vector<std::string> set_lists;  // key=v1,v2,... ; all of the same length, zipped
+  std::string series;                  // or: the scenario's own [[sweep]] of this name
   int replicas = 0;                    // 0: one run per value, no replica directories
   std::string out;                     // default runs/<simulation.name>-sweep
   std::string name = "fields";         // field output compared
@@ -48,6 +49,14 @@ std::vector<ConvergenceRow> write_sweep_results(const std::string& dir,
                                                 const std::vector<double>& x, int replicas,
                                                 const std::string& name,
                                                 const std::string& x_label);
+
+// summary.csv: one row per run (`run`, `replica`, each swept key, `x`), then the last row of
+// every thermo.csv column and of every probe file's columns (`probe.<name>.<column>`).
+// `runs` are the run directories in order, `values[i]` the swept values of run i.
+void write_sweep_summary(const std::string& dir, const std::vector<std::string>& runs,
+                         const std::vector<std::string>& keys,
+                         const std::vector<std::vector<std::string>>& values,
+                         const std::vector<double>& x, int copies);
 
 int sweep_command(const SweepOptions& options);
 

@@ -17,6 +17,7 @@ enum class RandomPurpose : std::uint64_t {
   kLangevin = 2,
   kRandomPlacement = 3,
   kExplosion = 4,
+  kPerturbation = 5,
 };
 
 class CounterRandom {

@@ -20,6 +20,7 @@
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/scene/bonds.hpp"
 #include "macromd/scene/fill.hpp"
+#include "macromd/scene/perturb.hpp"
 #include "macromd/scene/shape.hpp"
 #include "macromd/scene/velocities.hpp"
 
@@ -456,6 +457,9 @@ Model<D> build_model(const Scenario& scenario) {
     }
     model.bodies.push_back({body.name, body.role, kept.size(), n_bonds});
   }
+
+  if (scenario.simulation.perturb > 0.0)
+    perturb_positions(system.particles, scenario.simulation.perturb, scenario.simulation.seed);
 
   // Pair loop, then springs (which cancel the pair loop's LJ between bonded partners), then
   // external fields. Without bonds there is no bond term at all.

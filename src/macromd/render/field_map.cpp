@@ -36,6 +36,16 @@ void text_at(cairo_t* cr, const std::string& s, double x, double y, double size,
   cairo_show_text(cr, s.c_str());
 }
 
+// Text from x, at `size` or smaller so that it is at most `room` pixels wide.
+void fitted_text_at(cairo_t* cr, const std::string& s, double x, double y, double size,
+                    double room) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  const double fitted = e.x_advance > room ? size * room / e.x_advance : size;
+  text_at(cr, s, x, y, fitted, 0.0);
+}
+
 }  // namespace
 
 std::string field_units(const std::string& field, int dimension) {
@@ -123,6 +133,10 @@ std::string render_field_map(const FieldPlane& p, const std::string& title,
     lo -= 0.5;
     hi += 0.5;
   }
+  if (settings.range) {
+    lo = (*settings.range)[0];
+    hi = (*settings.range)[1];
+  }
 
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), &cairo_surface_destroy);
@@ -148,7 +162,7 @@ std::string render_field_map(const FieldPlane& p, const std::string& title,
   for (int row = 0; row < p.height; ++row)
     for (int col = 0; col < p.width; ++col) {
       const double x = p.value[static_cast<std::size_t>(row) * p.width + col];
-      set(cr, std::isfinite(x) ? map((x - lo) / (hi - lo)) : kNoValue);
+      set(cr, std::isfinite(x) ? map(std::clamp((x - lo) / (hi - lo), 0.0, 1.0)) : kNoValue);
       // Row 0 is the lower face: drawn at the bottom. Slight overlap hides seams.
       cairo_rectangle(cr, x0 + col * cw, y0 + map_h - (row + 1) * ch, cw + 0.5, ch + 0.5);
       cairo_fill(cr);
@@ -207,7 +221,14 @@ std::string render_field_map(const FieldPlane& p, const std::string& title,
   } else {
     text_at(cr, "no valid cells", bx + bw + 0.4 * font, by + 0.5 * bh, font, 0.0);
   }
-  text_at(cr, label, bx, by + bh + 1.4 * font, 0.9 * font, 0.0);
+  // The label under the bar, the name and its units on separate lines, each shrunk to the bar
+  // panel's width so that it neither leaves the picture nor runs over the map.
+  const std::size_t units_at = label.find(" (");
+  const std::string name = label.substr(0, units_at);
+  const std::string units = units_at == std::string::npos ? "" : label.substr(units_at + 1);
+  fitted_text_at(cr, name, bx, by + bh + 1.4 * font, 0.9 * font, width - bx - 2.0);
+  if (!units.empty())
+    fitted_text_at(cr, units, bx, by + bh + 2.5 * font, 0.9 * font, width - bx - 2.0);
   text_at(cr, title, margin, margin + font, font, 0.0);
   text_at(cr, fmt::format("{} (sigma)", kAxes[p.axes[0]]), x0 + 0.5 * map_w,
           std::min(static_cast<double>(height) - 0.3 * font, y0 + map_h + 1.2 * font), 0.8 * font,

@@ -20,6 +20,9 @@ struct FieldMapSettings {
   std::vector<std::string> images;  // column names (or "speed") drawn as heat maps
   bool arrows = false;              // velocity arrows over each map
   std::string colormap = "viridis";
+  // The values at the colour bar's ends, the same for every window and every field drawn
+  // (values outside are clamped to the ends); nullopt: each map's own minimum and maximum.
+  std::optional<std::array<double, 2>> range;
   std::array<int, 2> size{800, 600};     // pixels
   int slice_axis = 2;                    // 3D: the axis normal to the drawn slice of cells
   std::optional<double> slice_position;  // 3D: where the slice cuts; default the box centre

@@ -19,6 +19,7 @@
 
 #include "macromd/scenario/overrides.hpp"
 #include "macromd/scenario/suggest.hpp"
+#include "macromd/scenario/sweep_section.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 #include "macromd/scenario/toml_text.hpp"
 
@@ -29,7 +30,8 @@ namespace {
 using Names = std::vector<std::string>;
 
 const Names kSections = {"simulation", "stage", "box",  "species",   "pair",   "body",
-                         "gravity",    "drag",  "wall", "explosion", "output", "units"};
+                         "gravity",    "drag",  "wall", "explosion", "output", "units",
+                         "sweep"};
 const Names kSimulationKeys = {"name",
                                "dimension",
                                "seed",
@@ -37,7 +39,8 @@ const Names kSimulationKeys = {"name",
                                "skin",
                                "cutoff",
                                "min_start_distance",
-                               "allow_close_start"};
+                               "allow_close_start",
+                               "perturb"};
 const Names kStageKeys = {"name", "steps", "time", "tools_move", "thermostat"};
 const Names kThermostatKeys = {"type", "temperature", "every", "damping", "bodies"};
 const Names kThermostatTypes = {"rescale", "langevin"};
@@ -90,7 +93,8 @@ const Names kColormaps = {"viridis", "magma", "diverging"};
 // are passed on as TOML text and checked by app/field_settings.cpp, which knows the box.
 const Names kFieldKeys = {"every",    "samples", "cell_size",  "min_samples",
                           "fields",   "name",    "images",     "arrows",
-                          "colormap", "size",    "slice_axis", "slice_position"};
+                          "colormap", "size",    "slice_axis", "slice_position",
+                          "range"};
 const Names kProfileKeys = {"every", "samples", "min_samples", "fields", "name",
                             "start", "end",     "bins",        "width"};
 const Names kProbeKeys = {"every", "samples", "min_samples", "fields", "name", "points", "radius"};
@@ -200,6 +204,7 @@ class Validator {
     read_explosions();
     read_output();
     read_units();
+    scenario_.sweeps = read_sweep_sections(root_);
     return std::move(scenario_);
   }
 
@@ -278,6 +283,7 @@ class Validator {
     s.cutoff = positive(r, "cutoff", s.cutoff);
     s.min_start_distance = positive(r, "min_start_distance", s.min_start_distance);
     s.allow_close_start = r.boolean("allow_close_start").value_or(s.allow_close_start);
+    s.perturb = non_negative(r, "perturb", s.perturb);
     s.origin = r.origin();
   }
 

@@ -142,6 +142,8 @@ std::string to_resolved_toml(const Scenario& s) {
       toml_string(sim.name), sim.dimension, sim.seed, toml_float(sim.timestep),
       toml_float(sim.skin), toml_float(sim.cutoff), toml_float(sim.min_start_distance),
       sim.allow_close_start);
+  // Written only when set, so that the resolved file of every earlier scenario is unchanged.
+  if (sim.perturb > 0.0) out += fmt::format("perturb = {}\n", toml_float(sim.perturb));
 
   out += fmt::format("\n[box]\nlo = {}\nhi = {}\nboundary = {}\n", toml_floats(s.box.lo),
                      toml_floats(s.box.hi), toml_strings(s.box.boundary));

@@ -36,6 +36,9 @@ struct SimulationSection {
   double cutoff = 2.5;              // default cutoff of every pair, in units of that pair's sigma
   double min_start_distance = 0.5;  // in sigma of the pair
   bool allow_close_start = false;
+  // Every starting position moved by a random amount in [-perturb, perturb] per axis (sigma;
+  // scene/perturb.hpp): the paper's "same run on another machine" (Fig. 3). 0: none.
+  double perturb = 0.0;
   Origin origin;
 };
 
@@ -227,6 +230,25 @@ struct UnitsSection {
   Origin origin;
 };
 
+// A series the scenario declares for `macromd sweep --series` (scenario/sweep_section.hpp).
+struct SweepList {
+  std::string key;                  // a --set key, e.g. "body.tool.velocity"
+  std::vector<std::string> values;  // TOML text of each value, e.g. "[0.0, -2.0]"
+};
+
+struct SweepSection {
+  std::string name;
+  std::vector<SweepList> sets;  // in the order written; all of the same length >= 2
+  std::vector<double> x;        // empty, or one per run
+  std::string x_label;
+  // Thermo columns compared over time between successive runs (curves.csv, curves.png), each
+  // run's values divided by its `curve_divisor` (e.g. the side scale, for a force on a tool
+  // whose width grows with the system); empty divisor: 1.
+  std::vector<std::string> curves;
+  std::vector<double> curve_divisor;
+  Origin origin;
+};
+
 struct Scenario {
   std::string file;  // path of the scenario file as given
   SimulationSection simulation;
@@ -241,6 +263,7 @@ struct Scenario {
   std::vector<ExplosionSection> explosions;
   OutputSection output;
   std::optional<UnitsSection> units;
+  std::vector<SweepSection> sweeps;  // [[sweep]]: used by `macromd sweep --series` only
 
   [[nodiscard]] std::int64_t total_steps() const {
     std::int64_t n = 0;
