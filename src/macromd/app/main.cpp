@@ -73,7 +73,9 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 4096));
   }
   run_cmd->add_option("--out", run.out, "run directory (default runs/<simulation.name>)");
-  run_cmd->add_flag("--force", run.force, "replace an existing run directory");
+  run_cmd->add_flag("--force", run.force,
+                    "replace an existing run directory that macromd made and no live run holds "
+                    "(a folder of yours is never deleted)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing but errors");
   init_cmd->add_option("--out", init_out, "output file (.extxyz)")->required();
 
@@ -145,7 +147,9 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--name", sweep.name, "field output compared (default: fields)");
   sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
-  sweep_cmd->add_flag("--force", sweep.force, "replace an existing sweep directory");
+  sweep_cmd->add_flag(
+      "--force", sweep.force,
+      "replace an existing sweep directory that macromd made (with its sweep.json)");
 
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
