@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "macromd/core/error.hpp"
@@ -51,7 +52,7 @@ Curve read_curve(const std::string& run, const std::string& column, double divis
 }
 
 // b at time t, linear between its samples; nullopt outside them.
-std::optional<double> at(const Curve& b, double t) {
+std::optional<double> value_at(const Curve& b, double t) {
   for (std::size_t i = 1; i < b.t.size(); ++i)
     if (b.t[i - 1] <= t && t <= b.t[i]) {
       const double span = b.t[i] - b.t[i - 1];
@@ -86,7 +87,7 @@ std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
       double sum = 0.0, norm = 0.0;
       std::size_t n = 0;
       for (std::size_t i = 0; i < curves[r - 1].t.size(); ++i) {
-        const auto b = at(curves[r], curves[r - 1].t[i]);
+        const auto b = value_at(curves[r], curves[r - 1].t[i]);
         if (!b) continue;
         sum += std::pow(curves[r - 1].y[i] - *b, 2);
         norm += *b * *b;
