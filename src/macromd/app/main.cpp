@@ -145,7 +145,8 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--replicas", sweep.replicas,
                         "K runs per value with seeds seed, seed+1, ... (mean and std maps)");
   sweep_cmd->add_option("--out", sweep.out, "sweep directory (default runs/<name>-sweep)");
-  sweep_cmd->add_option("--name", sweep.name, "field output compared (default: fields)");
+  sweep_cmd->add_option("--name", sweep.name,
+                        "field output compared (default: fields, or the only one)");
   sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   sweep_cmd->add_flag(

@@ -170,6 +170,21 @@ constexpr const char* kPanelDirectory = "panel";
   return true;
 }
 
+// The field output the convergence table compares: `name` when the scenario has one of that
+// name, else its only field output (fig5's is called "velocity"), else `name` (the table's
+// reader then says which there are).
+[[nodiscard]] std::string compared_field_output(const Scenario& scenario, const std::string& name) {
+  std::vector<std::string> names;
+  for (const OutputSpec& spec : scenario.output.fields) {
+    const auto it = spec.options.find("name");
+    std::string n = it == spec.options.end() ? "fields" : it->second;
+    if (n.size() >= 2 && n.front() == '"' && n.back() == '"') n = n.substr(1, n.size() - 2);
+    if (n == name) return name;
+    names.push_back(n);
+  }
+  return names.size() == 1 ? names.front() : name;
+}
+
 // The last PNG (by name: frame_<step>.png) in `dir`.
 [[nodiscard]] std::string last_png(const fs::path& dir) {
   std::string last;
@@ -436,7 +451,14 @@ int sweep_command(const SweepOptions& options) {
     x = declared_x;
     numeric = true;
   }
-  const bool panel = add_panel_images(planned, copies, labels);
+  // Panel titles: the declared axis and value when the series has them (the values themselves
+  // can be long: a size series sets the box and every body).
+  std::vector<std::string> titles = labels;
+  if (!declared_x.empty())
+    for (std::size_t i = 0; i < n; ++i)
+      titles[i] = fmt::format(
+          "{} = {}", declared_x_label.empty() ? lists.front().key : declared_x_label, x[i]);
+  const bool panel = add_panel_images(planned, copies, titles);
   std::vector<std::string> inputs = {options.scenario};
   for (const BodySection& body : planned.front().scenario.bodies)
     if (body.import) inputs.push_back(body.import->resolved_file);
@@ -511,7 +533,8 @@ int sweep_command(const SweepOptions& options) {
     return 0;
   }
   const std::vector<ConvergenceRow> rows =
-      write_sweep_results(out, value_dirs, labels, x, options.replicas, options.name, x_label);
+      write_sweep_results(out, value_dirs, labels, x, options.replicas,
+                          compared_field_output(planned.front().scenario, options.name), x_label);
   fmt::print("{:<18} {:<18} {:<22} {:>8} {:>12} {:>12} {:>12}\n", "from", "to", "field", "cells",
              "L1", "L2", "Linf");
   for (const ConvergenceRow& c : rows)
