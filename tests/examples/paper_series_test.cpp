@@ -115,9 +115,9 @@ TEST(PaperSeries, AnUnknownSeriesIsRefusedWithTheScenariosSweeps) {
 TEST(PaperSeries, Fig3RoundOffPerturbationGivesAnEntirelyDifferentTransient) {
   TempDir tmp;
   const std::string small =
-      "--set box.hi=[40,30] --set body.light.shape.hi=[40,13] "
-      "--set body.heavy.shape.lo=[0,13.6] --set body.heavy.shape.hi=[40,26] "
-      "--set body.heavy.lattice.origin=[0,13.6] --set stage.melt.steps=500 "
+      "--set box.hi=[40,30] --set body.light.shape.hi=[40,12.5] "
+      "--set body.heavy.shape.lo=[0,13.3] --set body.heavy.shape.hi=[40,26] "
+      "--set body.heavy.lattice.origin=[0,13.3] --set stage.melt.steps=500 "
       "--set stage.mix.steps=1500 --set output.trajectory.0.every=2000 "
       "--set output.image.0.every=100000 --set output.image.0.movie=false";
   const ExampleRun a = run_example("fig3-heavy-light-mixing", small, tmp.path() / "a");
@@ -133,7 +133,11 @@ TEST(PaperSeries, Fig3RoundOffPerturbationGivesAnEntirelyDifferentTransient) {
     double worst = 0.0, sum = 0.0;
     for (std::size_t i = 0; i < p.n; ++i) {
       double d2 = 0.0;
-      for (int k = 0; k < 2; ++k) d2 += std::pow(x->real[3 * i + k] - y->real[3 * i + k], 2);
+      for (int k = 0; k < 2; ++k) {
+        double d = x->real[3 * i + k] - y->real[3 * i + k];
+        if (k == 0) d -= 40.0 * std::round(d / 40.0);  // the periodic x axis, 40 sigma
+        d2 += d * d;
+      }
       worst = std::max(worst, std::sqrt(d2));
       sum += std::sqrt(d2);
     }

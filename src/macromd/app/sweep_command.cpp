@@ -178,7 +178,9 @@ constexpr const char* kPanelDirectory = "panel";
   for (const OutputSpec& spec : scenario.output.fields) {
     const auto it = spec.options.find("name");
     std::string n = it == spec.options.end() ? "fields" : it->second;
-    if (n.size() >= 2 && n.front() == '"' && n.back() == '"') n = n.substr(1, n.size() - 2);
+    // The option is the value as toml++ prints it: quoted, with ' or ".
+    if (n.size() >= 2 && (n.front() == '"' || n.front() == '\'') && n.back() == n.front())
+      n = n.substr(1, n.size() - 2);
     if (n == name) return name;
     names.push_back(n);
   }

@@ -459,7 +459,8 @@ Model<D> build_model(const Scenario& scenario) {
   }
 
   if (scenario.simulation.perturb > 0.0)
-    perturb_positions(system.particles, scenario.simulation.perturb, scenario.simulation.seed);
+    perturb_positions(system.particles, system.box, scenario.simulation.perturb,
+                      scenario.simulation.seed);
 
   // Pair loop, then springs (which cancel the pair loop's LJ between bonded partners), then
   // external fields. Without bonds there is no bond term at all.
