@@ -26,3 +26,10 @@ foreach(folder ${TEST_FOLDERS})
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endforeach()
+
+# The folders of src/macromd/ include each other only in the order docs/architecture.md gives
+# (## Layers); the self-test shows the check fails on an upward include and a cycle.
+add_test(NAME layering COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${CMAKE_SOURCE_DIR})
+add_test(NAME layering_selftest COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering_selftest.py)

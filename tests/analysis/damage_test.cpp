@@ -1,15 +1,15 @@
 // Contacts, coordination, damage and fragments against configurations whose answer is known by
 // counting: square and simple-cubic lattices, a slab cut in two, half a lattice moved away.
-#include "macromd/analysis/damage.hpp"
+#include "macromd/observe/damage.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-#include "macromd/analysis/contacts.hpp"
-#include "macromd/analysis/fragments.hpp"
 #include "macromd/core/error.hpp"
+#include "macromd/observe/contacts.hpp"
+#include "macromd/observe/fragments.hpp"
 #include "support/test_systems.hpp"
 
 namespace macromd {

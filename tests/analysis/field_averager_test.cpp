@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "analysis/field_test_systems.hpp"
-#include "macromd/analysis/thermo.hpp"
-#include "macromd/engine/build_model.hpp"
+#include "macromd/observe/thermo.hpp"
 #include "macromd/scenario/parse.hpp"
+#include "macromd/setup/build_model.hpp"
 
 namespace macromd {
 namespace {

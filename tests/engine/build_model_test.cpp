@@ -2,7 +2,7 @@
 // once particles exist. Each file in bad_scenarios/ starts with `# expect: TEXT`, and loading,
 // building and preparing it must throw an InputError whose `file:line:column: message`
 // contains TEXT.
-#include "macromd/engine/build_model.hpp"
+#include "macromd/setup/build_model.hpp"
 
 #include <gtest/gtest.h>
 

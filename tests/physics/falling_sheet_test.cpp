@@ -10,9 +10,9 @@
 #include <cmath>
 #include <memory>
 
-#include "macromd/engine/build_model.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/scenario/parse.hpp"
+#include "macromd/setup/build_model.hpp"
 
 namespace macromd {
 namespace {

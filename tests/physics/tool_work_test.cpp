@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <map>
 
-#include "macromd/engine/build_model.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/scenario/parse.hpp"
+#include "macromd/setup/build_model.hpp"
 
 namespace macromd {
 namespace {

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "macromd/analysis/field_window.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/observe/field_window.hpp"
 
 namespace macromd {
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "macromd/analysis/field_accumulator.hpp"
-#include "macromd/analysis/field_sink.hpp"
 #include "macromd/analysis/window_clock.hpp"
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/field_sink.hpp"
+#include "macromd/observe/observer.hpp"
 
 namespace macromd {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "macromd/io/field_csv_reader.hpp"
+#include "macromd/observe/field_data.hpp"
 
 namespace macromd {
 

@@ -5,7 +5,7 @@
 // A cell is valid in the result only if it is valid in every replica; its `samples` is the sum.
 #include <span>
 
-#include "macromd/io/field_csv_reader.hpp"
+#include "macromd/observe/field_data.hpp"
 
 namespace macromd {
 

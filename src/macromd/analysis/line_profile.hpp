@@ -12,20 +12,10 @@
 
 #include "macromd/analysis/field_accumulator.hpp"
 #include "macromd/analysis/window_clock.hpp"
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
+#include "macromd/observe/profile_window.hpp"
 
 namespace macromd {
-
-struct ProfileWindow {
-  std::int64_t step = 0;
-  double time = 0.0;
-  std::int64_t samples = 0;
-  std::int64_t min_samples = 0;
-  int dimension = 2;
-  std::vector<double> distance;               // of each bin centre from start, sigma
-  std::vector<std::vector<double>> position;  // each bin centre
-  FieldTable table;
-};
 
 template <int D>
 class LineProfile final : public Observer<D> {

@@ -9,16 +9,10 @@
 
 #include "macromd/analysis/field_accumulator.hpp"
 #include "macromd/analysis/window_clock.hpp"
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
+#include "macromd/observe/profile_window.hpp"
 
 namespace macromd {
-
-struct ProbeWindow {
-  std::int64_t step = 0;
-  double time = 0.0;
-  std::int64_t samples = 0;
-  FieldTable table;  // row k: probe k
-};
 
 template <int D>
 class ProbeSeries final : public Observer<D> {

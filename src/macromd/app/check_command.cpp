@@ -10,8 +10,8 @@
 #include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
 #include "macromd/app/scenario_loading.hpp"
-#include "macromd/engine/build_model.hpp"
-#include "macromd/engine/scenario_units.hpp"
+#include "macromd/setup/build_model.hpp"
+#include "macromd/setup/scenario_units.hpp"
 
 namespace macromd {
 namespace {

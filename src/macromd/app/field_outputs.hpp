@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
 #include "macromd/scenario/scenario.hpp"
 
 namespace macromd {

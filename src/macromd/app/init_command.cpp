@@ -4,8 +4,8 @@
 
 #include "macromd/app/commands.hpp"
 #include "macromd/app/scenario_loading.hpp"
-#include "macromd/engine/build_model.hpp"
 #include "macromd/io/extxyz.hpp"
+#include "macromd/setup/build_model.hpp"
 
 namespace macromd {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
 
 namespace macromd {
 

@@ -14,7 +14,6 @@
 
 #include "macromd/app/commands.hpp"
 #include "macromd/core/error.hpp"
-#include "macromd/engine/scenario_units.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_dump_reader.hpp"
 #include "macromd/io/trajectory_factory.hpp"
@@ -23,6 +22,7 @@
 #include "macromd/render/snapshot_observer.hpp"
 #include "macromd/scenario/parse.hpp"
 #include "macromd/scenario/suggest.hpp"
+#include "macromd/setup/scenario_units.hpp"
 
 namespace macromd {
 namespace {

@@ -16,12 +16,12 @@
 #include "macromd/app/run_directory.hpp"
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/core/error.hpp"
-#include "macromd/engine/build_model.hpp"
-#include "macromd/engine/scenario_units.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/render/snapshot_observer.hpp"
+#include "macromd/setup/build_model.hpp"
+#include "macromd/setup/scenario_units.hpp"
 
 namespace macromd {
 namespace {

@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/core/system.hpp"
-#include "macromd/engine/observer.hpp"
 #include "macromd/force/force_term.hpp"
 #include "macromd/integrate/explosion.hpp"
 #include "macromd/integrate/leap_frog.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
+#include "macromd/observe/observer.hpp"
+#include "macromd/observe/tool_ledger.hpp"
 
 namespace macromd {
 

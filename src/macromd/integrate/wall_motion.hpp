@@ -12,7 +12,7 @@
 //
 // settle_walls runs after F(n+1): for a Lennard-Jones wall the work of the step is the
 // trapezoid  W += -(F(n) + F(n+1))/2 u dt  with F the force on the wall, the same rule as a
-// tool's (analysis/tool_ledger.hpp), so that total energy(t) - total energy(0) = W(t) up to
+// tool's (observe/tool_ledger.hpp), so that total energy(t) - total energy(0) = W(t) up to
 // O(dt^2). Particles are visited serially in index order: deterministic for any thread count.
 #include "macromd/core/system.hpp"
 

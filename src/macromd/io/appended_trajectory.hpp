@@ -17,9 +17,9 @@
 #include <utility>
 #include <vector>
 
-#include "macromd/engine/observer.hpp"
 #include "macromd/io/part_file.hpp"
 #include "macromd/io/trajectory_columns.hpp"
+#include "macromd/observe/observer.hpp"
 
 namespace macromd {
 

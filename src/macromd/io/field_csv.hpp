@@ -8,7 +8,7 @@
 // round-trip form (fmt `{}`), NaN as `nan`.
 #include <string>
 
-#include "macromd/analysis/field_window.hpp"
+#include "macromd/observe/field_window.hpp"
 
 namespace macromd {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "macromd/analysis/field_sink.hpp"
 #include "macromd/io/vtu_writer.hpp"
+#include "macromd/observe/field_sink.hpp"
 
 namespace macromd {
 

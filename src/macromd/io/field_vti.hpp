@@ -9,7 +9,7 @@
 // <AppendedData encoding="raw">, each a UInt64 byte count and the values (header_type UInt64).
 #include <string>
 
-#include "macromd/analysis/field_window.hpp"
+#include "macromd/observe/field_window.hpp"
 
 namespace macromd {
 

@@ -41,8 +41,8 @@
 #include <string>
 #include <vector>
 
-#include "macromd/engine/observer.hpp"
 #include "macromd/io/trajectory_columns.hpp"
+#include "macromd/observe/observer.hpp"
 
 namespace macromd {
 

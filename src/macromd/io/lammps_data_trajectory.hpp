@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "macromd/core/species.hpp"
-#include "macromd/engine/observer.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/io/trajectory_columns.hpp"
+#include "macromd/observe/observer.hpp"
 
 namespace macromd {
 

@@ -13,9 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "macromd/analysis/line_profile.hpp"
-#include "macromd/analysis/probe_series.hpp"
 #include "macromd/io/part_file.hpp"
+#include "macromd/observe/profile_window.hpp"
 
 namespace macromd {
 

@@ -1,14 +1,14 @@
 #pragma once
-// The thermo log: one row of global observables (analysis/thermo.hpp) per interval, to
+// The thermo log: one row of global observables (observe/thermo.hpp) per interval, to
 // `thermo.csv` and, optionally, as an aligned table to a terminal stream.
 //
 // thermo.csv columns (reduced units, energies per particle):
 //   step, time, n_particles, temperature, kinetic_energy, potential_energy, total_energy,
 //   pressure, momentum_x, momentum_y[, momentum_z], lost, neighbor_rebuilds, bonds_broken,
 //   then per tool  tool.<name>.force_x, .force_y[, .force_z], .work, .travel, .penetration
-//   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
+//   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (observe/tool_ledger.hpp)
 //   and per analytic wall  wall.<name>.force_<axis>, .work, .position  (core/wall.hpp)
-//   and, when the run counts fragments, fragments, largest_fragment  (analysis/damage.hpp)
+//   and, when the run counts fragments, fragments, largest_fragment  (observe/damage.hpp)
 //   and last, when the scenario has [units], time_si: the time in seconds (core/units.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
@@ -17,8 +17,8 @@
 #include <ostream>
 #include <string>
 
-#include "macromd/analysis/thermo.hpp"
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
+#include "macromd/observe/thermo.hpp"
 
 namespace macromd {
 

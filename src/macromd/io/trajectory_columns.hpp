@@ -20,7 +20,7 @@
 //   virial           sum over the particle's pairs of r_ij (x) f_ij / 2, energy units,
 //                    kSymComponents<D> reals: 2D xx yy xy; 3D xx yy zz xy xz yz
 //   coordination     number of contacts (neighbours closer than the contact distance, 1.5 pair
-//                    sigma by default; analysis/damage.hpp), as a real
+//                    sigma by default; observe/damage.hpp), as a real
 //   damage           fraction of its initial contacts the particle has lost, 0 ... 1
 // coordination and damage come from the engine's DamageTracker (StepInfo::damage), which the
 // run switches on when a trajectory asks for them.
@@ -32,7 +32,7 @@
 
 #include "macromd/core/box.hpp"
 #include "macromd/core/system.hpp"
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
 #include "macromd/scenario/scenario.hpp"
 
 namespace macromd {

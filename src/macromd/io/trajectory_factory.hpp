@@ -17,7 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
 #include "macromd/scenario/scenario.hpp"
 
 namespace macromd {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "macromd/analysis/field_sink.hpp"
+#include "macromd/observe/field_sink.hpp"
 
 namespace macromd {
 

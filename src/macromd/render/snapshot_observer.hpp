@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
 #include "macromd/render/frame_renderer.hpp"
 #include "macromd/scenario/scenario.hpp"
 

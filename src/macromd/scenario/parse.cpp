@@ -76,7 +76,7 @@ const Names kTrajectoryColumns = {"id",       "species", "group",          "posi
                                   "velocity", "force",   "kinetic_energy", "potential_energy",
                                   "speed",    "virial",  "coordination",   "damage"};
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
-// [output] keys of the contact analysis (analysis/damage.hpp, docs/fields.md).
+// [output] keys of the contact analysis (observe/damage.hpp, docs/fields.md).
 const Names kContactKeys = {"contact_distance", "fragments"};
 const Names kImageFormats = {"png"};
 const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
@@ -930,7 +930,7 @@ class Validator {
 
   // [units]: either sigma, epsilon and mass, or a macroscopic description of one body (size or
   // spacing, density, sound_speed or youngs_modulus). Whether `size` fits the body's shape is
-  // checked where shapes are known (engine/scenario_units.cpp).
+  // checked where shapes are known (setup/scenario_units.cpp).
   void read_units() {
     if (!root_.has("units")) return;
     const TableReader r = root_.sub("units", "[units]");

@@ -13,19 +13,10 @@
 #include <vector>
 
 #include "macromd/core/error.hpp"
+#include "macromd/core/origin.hpp"
+#include "macromd/scene/shape_spec.hpp"
 
 namespace macromd {
-
-// Where each key of a table was written: key name -> position. `table` is the table itself.
-struct Origin {
-  SourcePosition table;
-  std::map<std::string, SourcePosition> keys;
-  // Position of `key`, or of the table when the key was not written (a default).
-  [[nodiscard]] SourcePosition of(const std::string& key) const {
-    const auto it = keys.find(key);
-    return it != keys.end() ? it->second : table;
-  }
-};
 
 struct SimulationSection {
   std::string name = "macromd";
@@ -75,29 +66,6 @@ struct SpeciesSection {
 struct PairSection {
   std::string a, b;                              // species names
   std::optional<double> epsilon, sigma, cutoff;  // unset = mixed default
-  Origin origin;
-};
-
-// A shape: a primitive, or a union/difference of shapes.
-struct ShapeSpec {
-  std::string type;  // rectangle, box, disc, sphere, ring, polygon, half-space, union, difference
-  std::vector<double> lo, hi;                 // rectangle (2D), box (3D)
-  std::vector<double> center;                 // disc, sphere, ring
-  double radius = 0.0;                        // disc, sphere; outer radius of a ring
-  double inner_radius = 0.0;                  // ring
-  std::vector<std::vector<double>> vertices;  // polygon (2D), in order
-  std::vector<double> point, normal;          // half-space: {x : (x - point) . normal <= 0}
-  std::vector<ShapeSpec> parts;               // union: any; difference: first minus the rest
-  Origin origin;
-};
-
-struct LatticeSpec {
-  std::string type = "hex";           // hex, square (2D); fcc, bcc, sc (3D); random
-  std::optional<double> spacing;      // nearest-neighbour distance
-  std::optional<double> density;      // number density
-  std::optional<std::int64_t> count;  // number of particles wanted in the shape
-  double min_distance = 0.8;          // random only: closest allowed pair
-  std::vector<double> origin_point;   // lattice origin; default: the shape's lower corner
   Origin origin;
 };
 
@@ -200,7 +168,7 @@ struct OutputSpec {    // one trajectory / field / image output
 
 struct OutputSection {
   std::int64_t thermo = 100;
-  // Contacts (analysis/damage.hpp): pairs closer than contact_distance pair sigma; fragments
+  // Contacts (observe/damage.hpp): pairs closer than contact_distance pair sigma; fragments
   // adds the fragment count and the largest fragment to every thermo line.
   double contact_distance = 1.5;
   bool fragments = false;

@@ -11,8 +11,8 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/core/random.hpp"
-#include "macromd/scenario/scenario.hpp"
 #include "macromd/scene/lattice.hpp"
+#include "macromd/scene/shape_spec.hpp"
 
 namespace macromd {
 namespace {

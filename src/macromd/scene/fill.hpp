@@ -3,7 +3,7 @@
 // as LAMMPS defines them) or random points with a minimum separation, inside shape ∩ clip,
 // where clip is the simulation box and every point satisfies clip.lo <= p < clip.hi.
 //
-// The lattice spec (scenario/scenario.hpp) gives its type and exactly one of
+// The lattice spec (scene/shape_spec.hpp) gives its type and exactly one of
 //   spacing  the nearest-neighbour distance s: the lattice constant is a = s for hex, square
 //            and sc, a = 2 s / sqrt3 for bcc, a = sqrt2 s for fcc;
 //   density  the number density;

@@ -13,7 +13,7 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/core/random.hpp"
-#include "macromd/scenario/scenario.hpp"
+#include "macromd/scene/shape_spec.hpp"
 
 namespace macromd {
 namespace {

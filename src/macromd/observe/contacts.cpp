@@ -1,4 +1,4 @@
-#include "macromd/analysis/contacts.hpp"
+#include "macromd/observe/contacts.hpp"
 
 #include <fmt/format.h>
 

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "macromd/analysis/damage.hpp"
-#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/observe/damage.hpp"
+#include "macromd/observe/tool_ledger.hpp"
 
 namespace macromd {
 

@@ -1,12 +1,12 @@
-#include "macromd/engine/scenario_units.hpp"
+#include "macromd/setup/scenario_units.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "macromd/engine/build_model.hpp"
 #include "macromd/scene/shape.hpp"
+#include "macromd/setup/build_model.hpp"
 
 namespace macromd {
 namespace {

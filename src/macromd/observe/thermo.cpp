@@ -1,4 +1,4 @@
-#include "macromd/analysis/thermo.hpp"
+#include "macromd/observe/thermo.hpp"
 
 namespace macromd {
 

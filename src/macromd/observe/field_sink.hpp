@@ -1,7 +1,7 @@
 #pragma once
 // Where a finished averaging window goes: the CSV and VTI files (io/field_files.hpp), the PNG
 // maps (render/field_map.hpp), a test. The averager knows no file format.
-#include "macromd/analysis/field_window.hpp"
+#include "macromd/observe/field_window.hpp"
 
 namespace macromd {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Coordination, damage and fragments of the particles over a run, from their contacts
-// (analysis/contacts.hpp):
+// (observe/contacts.hpp):
 //   coordination_i  number of contacts of particle i now;
 //   damage_i        1 - (initial contacts of i still in contact now) / (initial contacts of i),
 //                   the fraction of its first-seen neighbours it has lost: 0 in intact material,
@@ -14,9 +14,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "macromd/analysis/contacts.hpp"
-#include "macromd/analysis/fragments.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/observe/contacts.hpp"
+#include "macromd/observe/fragments.hpp"
 
 namespace macromd {
 

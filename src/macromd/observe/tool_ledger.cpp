@@ -1,4 +1,4 @@
-#include "macromd/analysis/tool_ledger.hpp"
+#include "macromd/observe/tool_ledger.hpp"
 
 #include <cmath>
 

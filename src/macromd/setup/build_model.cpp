@@ -1,4 +1,4 @@
-#include "macromd/engine/build_model.hpp"
+#include "macromd/setup/build_model.hpp"
 
 #include <fmt/format.h>
 
@@ -48,7 +48,9 @@ Box<D> make_box(const BoxSection& box) {
   return b;
 }
 
-PairTable make_pairs(const Scenario& scenario) {
+}  // namespace
+
+PairTable make_pair_table(const Scenario& scenario) {
   std::vector<Species> species;
   for (const SpeciesSection& s : scenario.species)
     species.push_back(Species{s.name, s.mass, s.epsilon, s.sigma});
@@ -69,6 +71,8 @@ PairTable make_pairs(const Scenario& scenario) {
   }
   return table;
 }
+
+namespace {
 
 template <int D>
 Group<D> make_group(const BodySection& body) {
@@ -390,7 +394,7 @@ Model<D> build_model(const Scenario& scenario) {
   Model<D> model;
   System<D>& system = model.system;
   system.box = make_box<D>(scenario.box);
-  system.pairs = make_pairs(scenario);
+  system.pairs = make_pair_table(scenario);
   system.groups.clear();
 
   std::vector<std::unique_ptr<Shape<D>>> shapes(scenario.bodies.size());
@@ -524,8 +528,6 @@ std::vector<char> thermostat_groups(const System<D>& system, const StageSection&
                           system.groups[g].name) != stage.thermostat_bodies.end();
   return groups;
 }
-
-PairTable make_pair_table(const Scenario& scenario) { return make_pairs(scenario); }
 
 template void prepare_from_scenario<2>(Simulation<2>&, const Scenario&);
 template void prepare_from_scenario<3>(Simulation<3>&, const Scenario&);

@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "macromd/analysis/fragments.hpp"
-#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/observe/fragments.hpp"
+#include "macromd/observe/tool_ledger.hpp"
 
 namespace macromd {
 

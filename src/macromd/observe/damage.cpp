@@ -1,4 +1,4 @@
-#include "macromd/analysis/damage.hpp"
+#include "macromd/observe/damage.hpp"
 
 #include <algorithm>
 

@@ -1,12 +1,12 @@
 #pragma once
-// Fragments: the connected clusters of the contact graph (analysis/contacts.hpp), found by
+// Fragments: the connected clusters of the contact graph (observe/contacts.hpp), found by
 // union-find. A slab is one fragment; a slab cut in two is two; a particle with no contact is a
 // fragment of its own. What a user of the penetration and explosion runs asks first: into how
 // many pieces did it break, and how big is the largest?
 #include <cstdint>
 #include <vector>
 
-#include "macromd/analysis/contacts.hpp"
+#include "macromd/observe/contacts.hpp"
 
 namespace macromd {
 

@@ -1,4 +1,4 @@
-#include "macromd/analysis/fragments.hpp"
+#include "macromd/observe/fragments.hpp"
 
 #include <algorithm>
 #include <numeric>
