@@ -26,3 +26,16 @@ foreach(folder ${TEST_FOLDERS})
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endforeach()
+
+# The Python package (python/macromd) on real run directories, under Debian's /usr/bin/python3
+# (numpy, h5py, ASE).
+add_test(NAME Python.MacromdPackage
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/macromd_package_test.py
+          $<TARGET_FILE:macromd_cli> ${CMAKE_SOURCE_DIR})
+set_tests_properties(Python.MacromdPackage PROPERTIES TIMEOUT 300
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+add_test(NAME Python.ExamplePlot
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/examples/python/plot_run.py
+          --binary $<TARGET_FILE:macromd_cli> --out ${CMAKE_CURRENT_BINARY_DIR}/python_example)
+set_tests_properties(Python.ExamplePlot PROPERTIES TIMEOUT 300
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")

@@ -1,9 +1,47 @@
 #include "macromd/analysis/thermo.hpp"
 
 namespace macromd {
+namespace {
 
 template <int D>
-Thermo<D> measure_thermo(const System<D>& system, const NoDeduce<Columns<D>>& velocity) {
+BodyThermo<D> measure_body(const System<D>& system, const NoDeduce<Columns<D>>& velocity, int group,
+                           double per, bool com_removed) {
+  const auto& p = system.particles;
+  BodyThermo<D> b;
+  double mass = 0.0, kinetic = 0.0;
+  Vec<D> momentum{}, moment{};
+  std::int64_t count = 0;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    if (p.group[i] != group) continue;
+    const double m = system.pairs.mass(p.species[i]);
+    for (int d = 0; d < D; ++d) {
+      const double u = velocity[d][i];
+      kinetic += 0.5 * m * u * u;
+      momentum[d] += m * u;
+      moment[d] += m * p.x[d][i];
+    }
+    mass += m;
+    ++count;
+  }
+  if (mass > 0.0) {
+    for (int d = 0; d < D; ++d) {
+      b.com[d] = moment[d] / mass;
+      b.com_velocity[d] = momentum[d] / mass;
+    }
+  }
+  const double thermal =
+      com_removed && mass > 0.0 ? kinetic - 0.5 * dot(momentum, momentum) / mass : kinetic;
+  const auto dof = static_cast<double>(D * count - D);
+  b.kinetic_energy = kinetic * per;
+  b.temperature = dof > 0 ? 2.0 * thermal / dof : 0.0;
+  return b;
+}
+
+}  // namespace
+
+template <int D>
+Thermo<D> measure_thermo(const System<D>& system, const NoDeduce<Columns<D>>& velocity,
+                         const ThermoOptions& options) {
   const auto& p = system.particles;
   const std::size_t n = p.n_local();
   Thermo<D> t;
@@ -44,16 +82,39 @@ Thermo<D> measure_thermo(const System<D>& system, const NoDeduce<Columns<D>>& ve
       free_mass > 0.0 ? kinetic_free - 0.5 * dot(free_momentum, free_momentum) / free_mass : 0.0;
   const std::int64_t dof = n_free > 1 ? D * n_free - D : D * n_free;
 
-  const double per = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
+  const double per = options.extensive ? 1.0 : n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
   t.kinetic_energy = kinetic * per;
   t.potential_energy = potential * per;
   t.total_energy = t.kinetic_energy + t.potential_energy;
-  t.temperature = dof > 0 ? 2.0 * kinetic_thermal / static_cast<double>(dof) : 0.0;
-  t.pressure = (2.0 * kinetic_thermal + virial) / (D * system.box.volume());
+  if (options.com_removed) {
+    t.temperature = dof > 0 ? 2.0 * kinetic_thermal / static_cast<double>(dof) : 0.0;
+    t.pressure = (2.0 * kinetic_thermal + virial) / (D * system.box.volume());
+  } else {
+    // LAMMPS: every atom counts, D degrees of freedom fewer (compute temp's extra/dof).
+    const auto all_dof = static_cast<double>(D * t.n - D);
+    t.temperature = all_dof > 0 ? 2.0 * kinetic / all_dof : 0.0;
+    t.pressure = (2.0 * kinetic + virial) / (D * system.box.volume());
+  }
+  // By the start of its name, so that pair potentials however named count as pair energy.
+  for (const auto& term : system.term_energies) {
+    const double e = term.energy * per;
+    if (term.term.starts_with("bond"))
+      t.bond_energy += e;
+    else if (term.term.starts_with("wall"))
+      t.wall_energy += e;
+    else if (term.term.starts_with("gravity"))
+      t.gravity_energy += e;
+    else
+      t.pair_energy += e;
+  }
+  for (const int g : options.bodies)
+    t.bodies.push_back(measure_body(system, velocity, g, per, options.com_removed));
   return t;
 }
 
-template Thermo<2> measure_thermo<2>(const System<2>&, const std::array<std::vector<double>, 2>&);
-template Thermo<3> measure_thermo<3>(const System<3>&, const std::array<std::vector<double>, 3>&);
+template Thermo<2> measure_thermo<2>(const System<2>&, const std::array<std::vector<double>, 2>&,
+                                     const ThermoOptions&);
+template Thermo<3> measure_thermo<3>(const System<3>&, const std::array<std::vector<double>, 3>&,
+                                     const ThermoOptions&);
 
 }  // namespace macromd

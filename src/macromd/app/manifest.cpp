@@ -36,6 +36,7 @@ std::string manifest_json(const Manifest& m) {
       {"status", m.status},
       {"error", m.error},
       {"exit_status", m.exit_status},
+      {"thermo", {{"norm", m.thermo_norm}, {"com", m.thermo_com}}},
   };
   if (m.units) {
     // Every unit in SI, so that a reader converts any reduced column without macromd.

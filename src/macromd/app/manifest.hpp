@@ -30,6 +30,9 @@ struct Manifest {
   std::string error;
   int exit_status = 0;
   std::optional<UnitSystem> units;  // the scenario's [units], written as "units" when set
+  // thermo.csv's conventions ([output] thermo_norm, thermo_com), written as "thermo".
+  std::string thermo_norm = "per-particle";
+  std::string thermo_com = "removed";
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);

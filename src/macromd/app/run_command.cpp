@@ -64,6 +64,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   manifest.particles = static_cast<std::int64_t>(particles);
   manifest.planned_steps = scenario.total_steps();
   if (units) manifest.units = units->units;
+  manifest.thermo_norm = scenario.output.thermo_norm;
+  manifest.thermo_com = scenario.output.thermo_com;
   write_manifest(in_dir("manifest.json"), manifest);
 
   const std::int64_t last_step = sim.system().step + scenario.total_steps();
@@ -79,6 +81,16 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                                                options.quiet ? nullptr : &std::cout);
   thermo->set_final_step(last_step);
   thermo->set_time_unit_si(tau_si);
+  ThermoOptions thermo_options;
+  thermo_options.extensive = scenario.output.thermo_norm == "extensive";
+  thermo_options.com_removed = scenario.output.thermo_com == "removed";
+  for (const std::string& name : scenario.output.thermo_bodies) {
+    // Groups are the bodies, in order (build_model).
+    for (std::size_t b = 0; b < scenario.bodies.size(); ++b)
+      if (scenario.bodies[b].name == name) thermo_options.bodies.push_back(static_cast<int>(b));
+    thermo_options.names.push_back(name);
+  }
+  thermo->set_options(std::move(thermo_options));
   for (const OutputSpec& spec : scenario.output.trajectories) {
     auto writer = make_trajectory_writer<D>(spec, dir);
     writer->set_final_step(last_step);

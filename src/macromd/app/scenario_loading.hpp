@@ -3,6 +3,7 @@
 // engine's dimension, and apply the thread count.
 #include <omp.h>
 
+#include <iostream>
 #include <utility>
 
 #include "macromd/app/commands.hpp"
@@ -14,7 +15,9 @@ namespace macromd {
   std::vector<Override> overrides;
   for (const std::string& s : options.sets) overrides.push_back(parse_override(s));
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  return load_scenario(options.scenario, overrides);
+  Scenario scenario = load_scenario(options.scenario, overrides);
+  for (const std::string& warning : scenario.warnings) std::cerr << warning << '\n';
+  return scenario;
 }
 
 // Calls f.template operator()<D>() with D = scenario.simulation.dimension.

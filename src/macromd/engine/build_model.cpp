@@ -18,6 +18,7 @@
 #include "macromd/integrate/explosion.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_data.hpp"
+#include "macromd/scenario/import_resolution.hpp"
 #include "macromd/scene/bonds.hpp"
 #include "macromd/scene/fill.hpp"
 #include "macromd/scene/shape.hpp"
@@ -105,13 +106,29 @@ int species_for_label(const PairTable& pairs, const ImportSpec& import, const st
                    "map it with species_map = { \"" + label + "\" = \"NAME\" }");
 }
 
+// Atoms of a data file already taken by a body: (file, id) -> body name. Bodies that share a
+// file must select disjoint atoms.
+using TakenAtoms = std::map<std::pair<std::string, std::int64_t>, std::string>;
+
 template <int D>
-std::vector<Seed<D>> import_lammps(const PairTable& pairs, const ImportSpec& import) {
+std::vector<Seed<D>> import_lammps(const PairTable& pairs, const BodySection& body,
+                                   TakenAtoms* taken) {
+  const ImportSpec& import = *body.import;
   const LammpsData data = read_lammps_data(import.resolved_file);
   std::vector<Seed<D>> out;
   out.reserve(data.atoms.size());
   for (std::size_t k = 0; k < data.atoms.size(); ++k) {
     const LammpsAtom& atom = data.atoms[k];
+    if (!import_selects(import, atom)) continue;
+    if (taken) {
+      const auto [it, fresh] = taken->try_emplace({import.resolved_file, atom.id}, body.name);
+      if (!fresh)
+        throw InputError(
+            fmt::format("body '{}' selects atom {} of {} (line {}), which body '{}' has taken",
+                        body.name, atom.id, import.file, atom.line, it->second),
+            import.origin.of(import.ids.empty() ? "file" : "ids"),
+            "bodies that share a file select disjoint atoms with import.ids or import.types");
+    }
     Seed<D> s{};
     for (int d = 0; d < D; ++d) s.r[d] = atom.x[d];
     if (D == 2 && atom.x[2] != 0.0)
@@ -394,6 +411,10 @@ Model<D> build_model(const Scenario& scenario) {
   system.groups.clear();
 
   std::vector<std::unique_ptr<Shape<D>>> shapes(scenario.bodies.size());
+  std::map<std::string, int> imports_of_file;
+  for (const BodySection& body : scenario.bodies)
+    if (body.import) ++imports_of_file[body.import->resolved_file];
+  TakenAtoms taken;
   std::int64_t next_id = 1;
   BodyRanges ranges;
   for (std::size_t b = 0; b < scenario.bodies.size(); ++b) {
@@ -401,8 +422,10 @@ Model<D> build_model(const Scenario& scenario) {
     system.groups.push_back(make_group<D>(body));
     std::vector<Seed<D>> seeds;
     if (body.import) {
-      seeds = body.import->format == "lammps-data" ? import_lammps<D>(system.pairs, *body.import)
-                                                   : import_extxyz<D>(system.pairs, *body.import);
+      const bool shared = imports_of_file[body.import->resolved_file] > 1;
+      seeds = body.import->format == "lammps-data"
+                  ? import_lammps<D>(system.pairs, body, shared ? &taken : nullptr)
+                  : import_extxyz<D>(system.pairs, *body.import);
     } else {
       shapes[b] = make_shape<D>(*body.shape);
       seeds = fill_body(scenario, body, b, system.box, system.pairs, *shapes[b]);
@@ -424,6 +447,10 @@ Model<D> build_model(const Scenario& scenario) {
             "of the earlier one");
       }
     }
+    if (kept.empty() && body.import)
+      throw InputError(fmt::format("body '{}' has no particles: {} has no atom it selects",
+                                   body.name, body.import->file),
+                       body.import->origin.table, "check import.types and import.ids");
     if (kept.empty())
       throw InputError(fmt::format("body '{}' has no particles (its shape misses the box, or "
                                    "its lattice is coarser than the shape)",

@@ -13,7 +13,25 @@ void ForceField<D>::compute(System<D>& system, const NeighborList<D>& neighbors,
     std::fill(p.pe.begin(), p.pe.end(), 0.0);
     for (auto& c : p.virial) std::fill(c.begin(), c.end(), 0.0);
   }
-  for (const auto& term : terms_) term->compute(system, neighbors, tally);
+  if (!tally) {
+    for (const auto& term : terms_) term->compute(system, neighbors, false);
+    return;
+  }
+  // The running sum of pe in index order after each term: its differences are the terms'
+  // energies, which then add up to the same serial sum the thermo takes.
+  const auto pe_sum = [&p] {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < p.n_local(); ++i) sum += p.pe[i];
+    return sum;
+  };
+  system.term_energies.clear();
+  double before = 0.0;
+  for (const auto& term : terms_) {
+    term->compute(system, neighbors, true);
+    const double after = pe_sum();
+    system.term_energies.push_back({term->name(), after - before});
+    before = after;
+  }
 }
 
 template class ForceField<2>;

@@ -327,6 +327,7 @@ class DataFileParser {
       fail(end_line, 0, "the header has no 'N atom types' line",
            "add e.g. '2 atom types' to the header");
     data_.masses.assign(static_cast<std::size_t>(data_.n_types), 0.0);
+    data_.mass_lines.assign(static_cast<std::size_t>(data_.n_types), 0);
   }
 
   // Collects the `count` data lines after a section keyword; blank and comment lines between
@@ -459,6 +460,7 @@ class DataFileParser {
              fmt::format("mass of atom type {} is given twice (first on line {})", type, first));
       first = line.number;
       data_.masses[static_cast<std::size_t>(type - 1)] = mass;
+      data_.mass_lines[static_cast<std::size_t>(type - 1)] = line.number;
     }
   }
 
@@ -469,6 +471,7 @@ class DataFileParser {
       check_columns(line, "Atoms", 5, 8,
                     "5 (id type x y z) or 8 (id type x y z ix iy iz) for atomic style");
       LammpsAtom atom{};
+      atom.line = line.number;
       atom.id = parse_id(line, line.tokens[0]);
       atom.type = parse_type(line, line.tokens[1]);
       for (int d = 0; d < 3; ++d) atom.x[d] = parse_double(line, line.tokens[2 + d], kAxis[d]);

@@ -14,13 +14,15 @@ struct LammpsAtom {
   int type;  // 1-based, as in LAMMPS
   std::array<double, 3> x;
   std::array<int, 3> image{};  // periodic images crossed; 0 0 0 when the file gives none
+  int line = 0;                // where the reader found it (1-based); 0 for atoms not read
 };
 
 struct LammpsData {
   std::string title;                 // first line of the file
   std::array<double, 3> lo{}, hi{};  // xlo xhi, ylo yhi, zlo zhi
   int n_types = 0;
-  std::vector<double> masses;  // size n_types, index type-1; 0 where the Masses section gives none
+  std::vector<double> masses;   // size n_types, index type-1; 0 where the Masses section gives none
+  std::vector<int> mass_lines;  // read only: line of each type's mass (0 where none is given)
   std::vector<LammpsAtom> atoms;                  // in file order
   std::vector<std::array<double, 3>> velocities;  // empty, or one per atom in the order of `atoms`
 };

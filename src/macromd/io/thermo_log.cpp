@@ -26,7 +26,8 @@ ThermoLog<D>::~ThermoLog() {
 
 template <int D>
 std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools,
-                                     const std::vector<Wall>& walls, bool fragments) {
+                                     const std::vector<Wall>& walls, bool fragments,
+                                     const std::vector<std::string>& bodies) {
   std::string h =
       "step,time,n_particles,temperature,kinetic_energy,potential_energy,total_energy,pressure";
   for (int d = 0; d < D; ++d) h += fmt::format(",momentum_{}", kAxisName[d]);
@@ -41,6 +42,12 @@ std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools,
     h += fmt::format(",wall.{0}.force_{1},wall.{0}.work,wall.{0}.position", w.name,
                      kAxisName[w.axis]);
   if (fragments) h += ",fragments,largest_fragment";
+  h += ",pair_energy,bond_energy,wall_energy,gravity_energy";
+  for (const std::string& name : bodies) {
+    h += fmt::format(",body.{0}.kinetic_energy,body.{0}.temperature", name);
+    for (int d = 0; d < D; ++d) h += fmt::format(",body.{}.com_{}", name, kAxisName[d]);
+    for (int d = 0; d < D; ++d) h += fmt::format(",body.{}.vcom_{}", name, kAxisName[d]);
+  }
   return h;
 }
 
@@ -58,12 +65,19 @@ std::string ThermoLog<D>::csv_row(const Thermo<D>& t) {
   for (const Wall& w : t.walls)
     r += fmt::format(",{:.15g},{:.15g},{:.15g}", w.force, w.work, w.position);
   if (t.fragments) r += fmt::format(",{},{}", t.fragments->fragments, t.fragments->largest);
+  r += fmt::format(",{:.15g},{:.15g},{:.15g},{:.15g}", t.pair_energy, t.bond_energy, t.wall_energy,
+                   t.gravity_energy);
+  for (const BodyThermo<D>& b : t.bodies) {
+    r += fmt::format(",{:.15g},{:.15g}", b.kinetic_energy, b.temperature);
+    for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", b.com[d]);
+    for (int d = 0; d < D; ++d) r += fmt::format(",{:.15g}", b.com_velocity[d]);
+  }
   return r;
 }
 
 template <int D>
 void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
-  Thermo<D> t = measure_thermo(system, *info.velocity);
+  Thermo<D> t = measure_thermo(system, *info.velocity, options_);
   t.neighbor_rebuilds = info.neighbor_rebuilds;
   if (info.tools) t.tools = info.tools->accounts();
   if (info.damage && info.damage->counts_fragments()) t.fragments = info.damage->fragments();
@@ -71,7 +85,9 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   if (csv_ && !header_written_) {
     // The tool columns are known only once the engine has opened its ledger.
     const std::string si = time_unit_si_ > 0 ? ",time_si" : "";
-    std::fputs((csv_header(t.tools, t.walls, t.fragments.has_value()) + si + "\n").c_str(), csv_);
+    const std::string header =
+        csv_header(t.tools, t.walls, t.fragments.has_value(), options_.names) + si + "\n";
+    std::fputs(header.c_str(), csv_);
     header_written_ = true;
   }
   if (csv_) {

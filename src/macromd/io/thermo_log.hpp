@@ -9,6 +9,11 @@
 //   and per fixed group  fixed.<name>.force_x, .force_y[, .force_z]  (analysis/tool_ledger.hpp)
 //   and per analytic wall  wall.<name>.force_<axis>, .work, .position  (core/wall.hpp)
 //   and, when the run counts fragments, fragments, largest_fragment  (analysis/damage.hpp)
+//   then pair_energy, bond_energy, wall_energy, gravity_energy: potential_energy by force term
+//   and per body of [output] thermo_bodies  body.<name>.kinetic_energy, .temperature,
+//   .com_x, .com_y[, .com_z], .vcom_x, .vcom_y[, .vcom_z]  (analysis/thermo.hpp)
+// With [output] thermo_norm = "extensive" the energies are sums, not per particle; with
+// thermo_com = "kept" temperature and pressure follow LAMMPS (analysis/thermo.hpp).
 //   and last, when the scenario has [units], time_si: the time in seconds (core/units.hpp)
 // The file is written as `thermo.csv.part` and renamed to `thermo.csv` when the run finishes,
 // so a file under the final name is always complete.
@@ -37,9 +42,12 @@ class ThermoLog final : public Observer<D> {
   void set_table_line_prefix(std::string prefix) { line_prefix_ = std::move(prefix); }
   // Adds the time_si column: reduced time times `tau` (s). 0: no column.
   void set_time_unit_si(double tau) { time_unit_si_ = tau; }
+  // Conventions and per-body columns ([output] thermo_norm, thermo_com, thermo_bodies).
+  void set_options(ThermoOptions options) { options_ = std::move(options); }
   [[nodiscard]] static std::string csv_header(const std::vector<ToolAccount<D>>& tools,
                                               const std::vector<Wall>& walls = {},
-                                              bool fragments = false);
+                                              bool fragments = false,
+                                              const std::vector<std::string>& bodies = {});
   [[nodiscard]] static std::string csv_row(const Thermo<D>& t);
 
  private:
@@ -50,6 +58,7 @@ class ThermoLog final : public Observer<D> {
   std::string line_prefix_;
   bool header_written_ = false;
   double time_unit_si_ = 0.0;
+  ThermoOptions options_;
   std::vector<Thermo<D>> history_;
 };
 

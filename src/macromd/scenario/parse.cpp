@@ -17,6 +17,7 @@
 #include <sstream>
 #include <utility>
 
+#include "macromd/scenario/import_resolution.hpp"
 #include "macromd/scenario/overrides.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_reader.hpp"
@@ -41,7 +42,7 @@ const Names kSimulationKeys = {"name",
 const Names kStageKeys = {"name", "steps", "time", "tools_move", "thermostat"};
 const Names kThermostatKeys = {"type", "temperature", "every", "damping", "bodies"};
 const Names kThermostatTypes = {"rescale", "langevin"};
-const Names kBoxKeys = {"lo", "hi", "boundary"};
+const Names kBoxKeys = {"lo", "hi", "boundary", "from"};
 const Names kBoundaries = {"periodic", "reflecting", "open"};
 const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
 const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
@@ -65,7 +66,8 @@ const Names kShapeKeys = {"type",         "lo",       "hi",    "center", "radius
 const Names kLatticeTypes = {"hex", "square", "fcc", "bcc", "sc", "random"};
 const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance", "origin"};
 const Names kImportFormats = {"lammps-data", "extxyz"};
-const Names kImportKeys = {"format", "file", "species_map", "velocities"};
+const Names kImportKeys = {"format", "file", "species_map", "velocities", "types", "ids", "masses"};
+const Names kImportMasses = {"species", "file"};
 const Names kOutputKeys = {"thermo", "trajectory", "image", "field", "profile", "probe"};
 const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md", "lammps-data"};
 const Names kTrajectoryKeys = {"format", "every", "columns"};
@@ -78,6 +80,10 @@ const Names kTrajectoryColumns = {"id",       "species", "group",          "posi
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
 // [output] keys of the contact analysis (analysis/damage.hpp, docs/fields.md).
 const Names kContactKeys = {"contact_distance", "fragments"};
+// [output] keys of the thermo log's conventions and per-body columns (analysis/thermo.hpp).
+const Names kThermoKeys = {"thermo_norm", "thermo_com", "thermo_bodies"};
+const Names kThermoNorms = {"per-particle", "extensive"};
+const Names kThermoComs = {"removed", "kept"};
 const Names kImageFormats = {"png"};
 const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
 // Image keys that the renderer checks itself (docs/rendering.md): passed on as TOML text.
@@ -193,6 +199,7 @@ class Validator {
     read_pairs();
     read_stages();
     read_bodies();
+    resolve_imports(scenario_);
     read_thermostat_bodies();
     read_gravity();
     read_drag();
@@ -289,10 +296,19 @@ class Validator {
     const TableReader r = root_.sub("box", "[box]");
     r.allow_only(kBoxKeys);
     BoxSection& box = scenario_.box;
-    box.lo = r.vector("lo", dim()).value_or(std::vector<double>(dim(), 0.0));
-    r.require("hi");
-    box.hi = *r.vector("hi", dim());
-    for (std::size_t axis = 0; axis < dim(); ++axis) {
+    box.from = r.string("from").value_or("");
+    if (r.has("from")) r.check(!box.from.empty(), "from", "must name an imported body");
+    // With `from`, lo and hi come from the body's file (import_resolution.cpp); written ones
+    // are checked against it there.
+    if (!box.from.empty() && !r.has("hi")) {
+      if (r.has("lo"))
+        r.fail_key("lo", "with from, give both lo and hi (checked against the file) or neither");
+    } else {
+      box.lo = r.vector("lo", dim()).value_or(std::vector<double>(dim(), 0.0));
+      r.require("hi", box.from.empty() ? "" : "or leave out lo too, to take both from the file");
+      box.hi = *r.vector("hi", dim());
+    }
+    for (std::size_t axis = 0; axis < box.hi.size() && axis < box.lo.size(); ++axis) {
       r.check(
           box.hi[axis] > box.lo[axis], "hi",
           fmt::format("hi[{}] = {} must be > lo[{}] = {}", axis, box.hi[axis], axis, box.lo[axis]));
@@ -578,8 +594,54 @@ class Validator {
       }
     }
     spec.velocities = r.boolean("velocities").value_or(spec.velocities);
+    read_import_selection(r, spec);
+    spec.masses = r.choice("masses", kImportMasses, "masses").value_or(spec.masses);
+    if (spec.format != "lammps-data" && r.has("masses"))
+      r.fail_key("masses", "only a LAMMPS data file has masses");
     spec.origin = r.origin();
     return spec;
+  }
+
+  // import.types = [1, 3] and import.ids = [7, [10, 20]] (single ids and inclusive ranges).
+  void read_import_selection(const TableReader& r, ImportSpec& spec) const {
+    for (const char* key : {"types", "ids"}) {
+      if (!r.has(key)) continue;
+      if (spec.format != "lammps-data")
+        r.fail_key(key, "atoms are selected by type or id in LAMMPS data files only");
+      const toml::node& node = *r.find(key);
+      const std::string path = r.key_path(key);
+      const auto* array = node.as_array();
+      if (!array || array->empty())
+        fail_at(node, path, fmt::format("expected a non-empty array, got {}", describe(node)),
+                std::string(key) == "ids" ? "e.g. ids = [1, [10, 20]] (ranges are inclusive)"
+                                          : "e.g. types = [1, 2]");
+      for (std::size_t i = 0; i < array->size(); ++i) {
+        const toml::node& item = (*array)[i];
+        const std::string at = fmt::format("{}[{}]", path, i);
+        const auto positive_integer = [&](const toml::node& n, const std::string& where) {
+          const auto value = n.value<std::int64_t>();
+          if (!n.is_integer() || !value || *value < 1)
+            fail_at(n, where, fmt::format("expected a positive integer, got {}", describe(n)));
+          return *value;
+        };
+        if (std::string(key) == "types") {
+          spec.types.push_back(static_cast<int>(positive_integer(item, at)));
+          continue;
+        }
+        if (const auto* range = item.as_array()) {
+          if (range->size() != 2)
+            fail_at(item, at, "a range of ids is [first, last]", "e.g. [10, 20]");
+          const std::int64_t first = positive_integer((*range)[0], at + "[0]");
+          const std::int64_t last = positive_integer((*range)[1], at + "[1]");
+          if (last < first)
+            fail_at(item, at, fmt::format("range [{}, {}] ends before it starts", first, last));
+          spec.ids.emplace_back(first, last);
+        } else {
+          const std::int64_t id = positive_integer(item, at);
+          spec.ids.emplace_back(id, id);
+        }
+      }
+    }
   }
 
   void read_bodies() {
@@ -865,7 +927,16 @@ class Validator {
     const TableReader r = root_.sub("output", "[output]");
     Names output_keys = kOutputKeys;
     output_keys.insert(output_keys.end(), kContactKeys.begin(), kContactKeys.end());
+    output_keys.insert(output_keys.end(), kThermoKeys.begin(), kThermoKeys.end());
     r.allow_only(output_keys);
+    out.thermo_norm =
+        r.choice("thermo_norm", kThermoNorms, "thermo_norm").value_or(out.thermo_norm);
+    out.thermo_com = r.choice("thermo_com", kThermoComs, "thermo_com").value_or(out.thermo_com);
+    if (r.has("thermo_bodies")) {
+      Names bodies;
+      for (const BodySection& b : scenario_.bodies) bodies.push_back(b.name);
+      out.thermo_bodies = name_list(r, "thermo_bodies", bodies, "body", {});
+    }
     out.thermo = r.integer("thermo").value_or(out.thermo);
     r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
             "0 logs only the first and last step");

@@ -2,6 +2,7 @@
 // to the same Scenario (a run directory's scenario.resolved.toml). Written by hand rather than
 // through toml++ so that every float keeps its exact value and its float type (`1.0`).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "macromd/scenario/parse.hpp"
 #include "macromd/scenario/toml_text.hpp"
@@ -61,9 +62,19 @@ std::string import_text(const ImportSpec& spec) {
                        toml_string(species));
   }
   if (!map.empty()) map += ' ';
-  return fmt::format("{{ format = {}, file = {}, species_map = {{{}}}, velocities = {} }}",
+  std::string selection;
+  if (!spec.types.empty()) selection += fmt::format(", types = [{}]", fmt::join(spec.types, ", "));
+  if (!spec.ids.empty()) {
+    selection += ", ids = [";
+    for (std::size_t i = 0; i < spec.ids.size(); ++i)
+      selection += fmt::format("{}[{}, {}]", i ? ", " : "", spec.ids[i].first, spec.ids[i].second);
+    selection += "]";
+  }
+  if (spec.format == "lammps-data")
+    selection += fmt::format(", masses = {}", toml_string(spec.masses));
+  return fmt::format("{{ format = {}, file = {}, species_map = {{{}}}, velocities = {}{} }}",
                      toml_string(spec.format), toml_string(spec.resolved_file), map,
-                     spec.velocities);
+                     spec.velocities, selection);
 }
 
 std::string bonds_text(const BondSpec& bonds) {
@@ -230,6 +241,10 @@ std::string to_resolved_toml(const Scenario& s) {
   out += fmt::format("\n[output]\nthermo = {}\n", s.output.thermo);
   out += fmt::format("contact_distance = {}\nfragments = {}\n",
                      toml_float(s.output.contact_distance), s.output.fragments);
+  out += fmt::format("thermo_norm = {}\nthermo_com = {}\n", toml_string(s.output.thermo_norm),
+                     toml_string(s.output.thermo_com));
+  if (!s.output.thermo_bodies.empty())
+    out += fmt::format("thermo_bodies = {}\n", toml_strings(s.output.thermo_bodies));
   append_outputs(out, "trajectory", "columns", s.output.trajectories, false);
   append_outputs(out, "image", "color_by", s.output.images, true);
   append_checked_later(out, "field", s.output.fields);

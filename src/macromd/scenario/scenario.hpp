@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "macromd/core/error.hpp"
@@ -60,6 +61,9 @@ struct StageSection {
 
 struct BoxSection {
   std::vector<double> lo, hi;
+  // `from`: the imported body whose file gave lo and hi (scenario/import_resolution.hpp); lo/hi
+  // hold the file's bounds after loading. Empty: lo and hi as written.
+  std::string from;
   std::vector<std::string> boundary;  // per axis: periodic, reflecting, open
   Origin origin;
 };
@@ -110,6 +114,13 @@ struct ImportSpec {
   // type N -> the N-th species.
   std::map<std::string, std::string> species_map;
   bool velocities = true;  // take velocities from the file when it has them
+  // Which atoms form the body (LAMMPS data only): of these types (empty: every type) and with
+  // ids in these inclusive ranges (empty: every id), so one file can feed several bodies.
+  std::vector<int> types;
+  std::vector<std::pair<std::int64_t, std::int64_t>> ids;
+  // "species": particles weigh their species' mass (the file's Masses only warn when they
+  // differ); "file": the file's mass of each type becomes its species' mass.
+  std::string masses = "species";
   Origin origin;
 };
 
@@ -204,6 +215,12 @@ struct OutputSection {
   // adds the fragment count and the largest fragment to every thermo line.
   double contact_distance = 1.5;
   bool fragments = false;
+  // Conventions of thermo.csv (analysis/thermo.hpp): "per-particle" or "extensive" energies;
+  // temperature and pressure with the free bodies' centre of mass "removed" or every particle
+  // "kept" as LAMMPS does. Bodies with their own thermo columns.
+  std::string thermo_norm = "per-particle";
+  std::string thermo_com = "removed";
+  std::vector<std::string> thermo_bodies;
   std::vector<OutputSpec> trajectories;
   std::vector<OutputSpec> fields;
   std::vector<OutputSpec> images;
@@ -241,6 +258,9 @@ struct Scenario {
   std::vector<ExplosionSection> explosions;
   OutputSection output;
   std::optional<UnitsSection> units;
+  // Things worth saying that are not errors (a data file's masses that differ from the
+  // species'), as `file:line: warning: ...`; the command line prints them once.
+  std::vector<std::string> warnings;
 
   [[nodiscard]] std::int64_t total_steps() const {
     std::int64_t n = 0;
