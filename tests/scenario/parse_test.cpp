@@ -147,6 +147,10 @@ TEST(ParseScenario, CompleteScenarioHasEveryValueAsWritten) {
   EXPECT_EQ(imported.import->species_map,
             (std::map<std::string, std::string>{{"1", "metal"}, {"2", "tool"}}));
   EXPECT_FALSE(imported.import->velocities);
+  EXPECT_EQ(imported.import->types, (std::vector<int>{1, 2}));
+  EXPECT_EQ(imported.import->ids,
+            (std::vector<std::pair<std::int64_t, std::int64_t>>{{1, 1}, {2, 2}}));
+  EXPECT_EQ(imported.import->masses, "species");
 
   EXPECT_EQ(s.bodies[3].name, "body4");
   EXPECT_EQ(s.bodies[3].lattice->type, "square");
@@ -172,6 +176,9 @@ TEST(ParseScenario, CompleteScenarioHasEveryValueAsWritten) {
   EXPECT_EQ(s.drag[0].select.bodies, (Names{"slab"}));
 
   EXPECT_EQ(s.output.thermo, 50);
+  EXPECT_EQ(s.output.thermo_norm, "extensive");
+  EXPECT_EQ(s.output.thermo_com, "kept");
+  EXPECT_EQ(s.output.thermo_bodies, (std::vector<std::string>{"slab", "tool"}));
   EXPECT_EQ(s.output.contact_distance, 1.4);
   EXPECT_TRUE(s.output.fragments);
   ASSERT_EQ(s.output.trajectories.size(), 2u);
@@ -246,6 +253,8 @@ TEST(ParseScenario, OmittedKeysTakeTheirDefaults) {
   EXPECT_TRUE(s.gravity.empty());
   EXPECT_TRUE(s.drag.empty());
   EXPECT_EQ(s.output.thermo, 100);
+  EXPECT_EQ(s.output.thermo_norm, "per-particle");
+  EXPECT_EQ(s.output.thermo_com, "removed");
   EXPECT_EQ(s.output.contact_distance, 1.5);
   EXPECT_FALSE(s.output.fragments);
   EXPECT_TRUE(s.output.trajectories.empty());

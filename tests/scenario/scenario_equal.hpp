@@ -98,6 +98,9 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
       EXPECT_EQ(x.import->resolved_file, y.import->resolved_file);
       EXPECT_EQ(x.import->species_map, y.import->species_map);
       EXPECT_EQ(x.import->velocities, y.import->velocities);
+      EXPECT_EQ(x.import->types, y.import->types);
+      EXPECT_EQ(x.import->ids, y.import->ids);
+      EXPECT_EQ(x.import->masses, y.import->masses);
     }
     EXPECT_EQ(x.velocity, y.velocity);
     EXPECT_EQ(x.temperature, y.temperature);
@@ -158,6 +161,9 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   }
 
   EXPECT_EQ(a.output.thermo, b.output.thermo);
+  EXPECT_EQ(a.output.thermo_norm, b.output.thermo_norm);
+  EXPECT_EQ(a.output.thermo_com, b.output.thermo_com);
+  EXPECT_EQ(a.output.thermo_bodies, b.output.thermo_bodies);
   expect_same_outputs(a.output.trajectories, b.output.trajectories);
   expect_same_outputs(a.output.images, b.output.images);
   expect_same_outputs(a.output.fields, b.output.fields);

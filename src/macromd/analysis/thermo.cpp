@@ -96,7 +96,8 @@ Thermo<D> measure_thermo(const System<D>& system, const NoDeduce<Columns<D>>& ve
     t.pressure = (2.0 * kinetic + virial) / (D * system.box.volume());
   }
   // By the start of its name, so that pair potentials however named count as pair energy.
-  for (const auto& term : system.term_energies) {
+  const TermEnergies none;
+  for (const TermEnergy& term : options.term_energies ? *options.term_energies : none) {
     const double e = term.energy * per;
     if (term.term.starts_with("bond"))
       t.bond_energy += e;

@@ -15,7 +15,7 @@
 //   com kept (LAMMPS's `compute temp` on group all): T = 2 K / (D N - D) and
 //                P = (2 K + W) / (D V) with K the kinetic energy of every particle (free, fixed
 //                and tools), their velocities as they are.
-// The potential energy splits into the force terms' shares (System::term_energies):
+// The potential energy splits into the force terms' shares (ThermoOptions::term_energies):
 //   pair_energy (pair loop), bond_energy (springs, less the pair energy of the bonded pairs
 //   they exclude), wall_energy (Lennard-Jones walls), gravity_energy (m g . r terms);
 //   they sum to potential_energy.
@@ -25,6 +25,7 @@
 // (kept), the centre of mass sum m r / M of the stored (wrapped) positions, and its velocity.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@
 #include "macromd/analysis/fragments.hpp"
 #include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/force/force_term.hpp"
 
 namespace macromd {
 
@@ -40,6 +42,9 @@ struct ThermoOptions {
   bool com_removed = true;         // thermo_com = "removed"
   std::vector<int> bodies;         // groups with per-body columns
   std::vector<std::string> names;  // their names, for column headers
+  // The force field's energies by term at the step measured (ForceField::record_term_energies);
+  // null: the per-term columns are 0.
+  std::shared_ptr<const TermEnergies> term_energies;
 };
 
 template <int D>

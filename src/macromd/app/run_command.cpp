@@ -31,6 +31,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   validate_outputs(scenario);
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
+  auto term_energies = std::make_shared<TermEnergies>();  // the thermo's per-term columns
+  model.forces.record_term_energies(term_energies);
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
   for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
   prepare_from_scenario(sim,
@@ -82,6 +84,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   thermo->set_final_step(last_step);
   thermo->set_time_unit_si(tau_si);
   ThermoOptions thermo_options;
+  thermo_options.term_energies = term_energies;
   thermo_options.extensive = scenario.output.thermo_norm == "extensive";
   thermo_options.com_removed = scenario.output.thermo_com == "removed";
   for (const std::string& name : scenario.output.thermo_bodies) {

@@ -3,7 +3,6 @@
 // between them, plus the clock. Nothing here knows how it is integrated or written.
 #include <algorithm>
 #include <cstdint>
-#include <string_view>
 #include <vector>
 
 #include "macromd/core/bond.hpp"
@@ -27,15 +26,6 @@ struct System {
   std::int64_t step = 0;  // positions are at this whole step
   double time = 0.0;      // step * dt summed over stages
   std::int64_t lost = 0;  // particles removed through open faces so far
-
-  // Potential energy each force term added at the last tally step (ForceField::compute), in
-  // the order of the terms: sum_i pe_i after the term minus before it, so the entries add up
-  // to sum_i pe_i. Read by the thermo log's per-term columns (analysis/thermo.hpp).
-  struct TermEnergy {
-    std::string_view term;  // ForceTerm::name(), a literal
-    double energy = 0.0;
-  };
-  std::vector<TermEnergy> term_energies;
 
   // Bonds that have broken so far (they stay in `bonds`, marked, and exert nothing).
   [[nodiscard]] std::size_t broken_bonds() const {

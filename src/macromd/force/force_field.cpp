@@ -13,8 +13,8 @@ void ForceField<D>::compute(System<D>& system, const NeighborList<D>& neighbors,
     std::fill(p.pe.begin(), p.pe.end(), 0.0);
     for (auto& c : p.virial) std::fill(c.begin(), c.end(), 0.0);
   }
-  if (!tally) {
-    for (const auto& term : terms_) term->compute(system, neighbors, false);
+  if (!tally || !term_energies_) {
+    for (const auto& term : terms_) term->compute(system, neighbors, tally);
     return;
   }
   // The running sum of pe in index order after each term: its differences are the terms'
@@ -24,12 +24,12 @@ void ForceField<D>::compute(System<D>& system, const NeighborList<D>& neighbors,
     for (std::size_t i = 0; i < p.n_local(); ++i) sum += p.pe[i];
     return sum;
   };
-  system.term_energies.clear();
+  term_energies_->clear();
   double before = 0.0;
   for (const auto& term : terms_) {
     term->compute(system, neighbors, true);
     const double after = pe_sum();
-    system.term_energies.push_back({term->name(), after - before});
+    term_energies_->push_back({term->name(), after - before});
     before = after;
   }
 }

@@ -20,6 +20,14 @@ class ForceTerm {
   virtual void compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const = 0;
 };
 
+// The potential energy one force term added at a tally step: sum_i pe_i after the term minus
+// before it, so that the entries of a step add up to sum_i pe_i (the thermo's per-term columns).
+struct TermEnergy {
+  std::string_view term;  // ForceTerm::name(), a literal
+  double energy = 0.0;
+};
+using TermEnergies = std::vector<TermEnergy>;
+
 // The model's list of force terms, applied in order after zeroing the forces.
 template <int D>
 class ForceField {
@@ -27,9 +35,12 @@ class ForceField {
   void add(std::unique_ptr<ForceTerm<D>> term) { terms_.push_back(std::move(term)); }
   void compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const;
   [[nodiscard]] const std::vector<std::unique_ptr<ForceTerm<D>>>& terms() const { return terms_; }
+  // Where tally steps record each term's energy (shared with the thermo log); none: not kept.
+  void record_term_energies(std::shared_ptr<TermEnergies> out) { term_energies_ = std::move(out); }
 
  private:
   std::vector<std::unique_ptr<ForceTerm<D>>> terms_;
+  std::shared_ptr<TermEnergies> term_energies_;
 };
 
 }  // namespace macromd
