@@ -2,6 +2,7 @@
 
 import math
 import os
+import shutil
 import subprocess
 import tempfile
 
@@ -51,7 +52,9 @@ def scenario_text(scenario):
             out.append(f"[{_key(name)}]")
             out += [f"{_key(k)} = {_toml_value(v)}" for k, v in value.items()]
         elif isinstance(value, (list, tuple)) and value and all(isinstance(t, dict) for t in value):
-            for table in value:
+            for index, table in enumerate(value):
+                if index:
+                    out.append("")
                 out.append(f"[[{_key(name)}]]")
                 out += [f"{_key(k)} = {_toml_value(v)}" for k, v in table.items()]
         else:
@@ -69,7 +72,7 @@ def _binary(binary):
 def run(scenario, out=None, binary=None, threads=None, force=True, sets=None, **overrides):
     """Runs `scenario` (a path, or a dict written to a temporary TOML file) with `macromd run`
     and returns the Run (import paths in a dict must be absolute). Overrides are `--set` arguments: `sets={"stage.main.steps": 100}`, or as
-    keywords with `__` for the dots (`stage__main__steps=100`). `out` defaults to a new temporary
+    keywords with `__` for the dots (`stage__main__steps=100`). `out` defaults to `run` in a new temporary
     folder. The binary is `binary`, else $MACROMD, else `macromd` on PATH. Raises MacromdError
     when macromd fails."""
     all_sets = dict(sets or {})
@@ -82,8 +85,11 @@ def run(scenario, out=None, binary=None, threads=None, force=True, sets=None, **
                 f.write(scenario_text(scenario))
         else:
             path = os.fspath(scenario)
+        made = None
         if out is None:
-            out = tempfile.mkdtemp(prefix="macromd-run-")
+            # A folder of its own, not made yet: --force replaces only macromd's run directories.
+            made = tempfile.mkdtemp(prefix="macromd-run-")
+            out = os.path.join(made, "run")
         command = [_binary(binary), "run", path, "--out", os.fspath(out), "--quiet"]
         if force:
             command.append("--force")
@@ -93,5 +99,7 @@ def run(scenario, out=None, binary=None, threads=None, force=True, sets=None, **
             command += ["--set", f"{key}={_toml_value(value)}"]
         done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
+        if made and done.returncode == 2:  # bad input: nothing was run, nothing worth keeping
+            shutil.rmtree(made, ignore_errors=True)
         raise MacromdError(done.returncode, done.stdout + done.stderr)
     return open_run(os.fspath(out))

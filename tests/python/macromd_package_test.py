@@ -141,7 +141,7 @@ class RunFromDict(unittest.TestCase):
         try:
             np.testing.assert_array_equal(run.thermo["step"], [0, 10, 20, 30])
         finally:
-            shutil.rmtree(run.path)
+            shutil.rmtree(os.path.dirname(run.path))
         with self.assertRaises(macromd.MacromdError) as caught:
             macromd.run(scenario, binary=BINARY, sets={"simulation.timestep": -1.0})
         self.assertEqual(caught.exception.status, 2)

@@ -31,7 +31,14 @@ struct RenderOptions {  // `macromd render RUN_DIR ...` (app/render_command.cpp)
   bool no_movie = false;
 };
 
+struct FromLammpsOptions {  // `macromd from-lammps IN_FILE ...` (app/from_lammps_command.cpp)
+  std::string input;
+  std::string out;                     // scenario file; empty: standard output
+  std::vector<std::string> variables;  // --var NAME=VALUE, as LAMMPS's -var NAME VALUE
+};
+
 int run_command(const RunOptions& options);
+int from_lammps_command(const FromLammpsOptions& options);
 // The body of `run` for a scenario already read (options.scenario and .sets are not looked at):
 // what `sweep` calls once per value.
 int run_loaded_scenario(const Scenario& scenario, const RunOptions& options);

@@ -147,6 +147,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   sweep_cmd->add_flag("--force", sweep.force, "replace an existing sweep directory");
 
+  FromLammpsOptions from_lammps;
+  CLI::App* from_lammps_cmd = app.add_subcommand(
+      "from-lammps", "translate a LAMMPS input script into a scenario (docs/from-lammps.md)");
+  from_lammps_cmd->add_option("input", from_lammps.input, "LAMMPS input script")
+      ->required()
+      ->check(CLI::ExistingFile);
+  from_lammps_cmd->add_option("--out", from_lammps.out, "scenario file (default: standard output)");
+  from_lammps_cmd
+      ->add_option("--var", from_lammps.variables, "NAME=VALUE, as LAMMPS's -var (repeatable)")
+      ->allow_extra_args(false);
+
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
@@ -168,6 +179,7 @@ int main(int argc, char** argv) {
       return compare_command(compare);
     }
     if (*sweep_cmd) return sweep_command(sweep);
+    if (*from_lammps_cmd) return from_lammps_command(from_lammps);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

@@ -1,0 +1,28 @@
+#pragma once
+// `macromd from-lammps`: a LAMMPS input script translated into a scenario (docs/from-lammps.md),
+// for the subset macro-scale users write around a data file: units lj, dimension, boundary,
+// atom_style atomic, read_data, mass, group (type, id, subtract), pair_style lj/cut with
+// pair_coeff and pair_modify shift yes, neighbor/neigh_modify, timestep, fix nve, setforce 0 0 0,
+// move linear, gravity, viscous, wall/reflect, wall/lj93, enforce2d, thermo, thermo_style,
+// thermo_modify norm, run, dump, write_dump, include, and variables `${name}` / `$x` set by
+// `variable` (index, string, equal with a number) or given on the command line. Every other
+// command is refused at its line, naming it; nothing is dropped silently.
+//
+// Atoms become bodies by what moves them: a `fix move linear` group is a tool, a `setforce 0 0 0`
+// group (at rest) or atoms no fix integrates are fixed, the rest (integrated by `fix nve`) free.
+// Each body takes its atoms from the data file by id (`import.ids`), every type T is species
+// "typeT", and thermo follows LAMMPS's conventions (`thermo_com = "kept"`).
+#include <map>
+#include <string>
+
+namespace macromd {
+
+// The scenario TOML for the LAMMPS input at `input_path`, with `variables` (from -var) set
+// first. `scenario_dir` is the folder the scenario will be written to: the data file's path is
+// written relative to it. Throws InputError at the input's file:line:column for a command outside
+// the subset or a malformed one.
+[[nodiscard]] std::string translate_lammps_input(
+    const std::string& input_path, const std::map<std::string, std::string>& variables,
+    const std::string& scenario_dir);
+
+}  // namespace macromd
