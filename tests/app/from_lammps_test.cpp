@@ -139,7 +139,7 @@ neigh_modify delay 0 every 1 check yes
 group fluid type 1 2
 group tool type 3
 group base type 4
-velocity tool set 0 -0.5 0
+velocity tool set 0 -0.5 0 units box
 fix 1 fluid nve
 fix 2 tool move linear 0 -0.5 0 units box
 fix 3 base setforce 0 0 0

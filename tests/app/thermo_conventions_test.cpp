@@ -102,7 +102,7 @@ group heavy type 2
 group tool type 3
 group mobile subtract all tool
 velocity mobile create 1.0 8765 loop geom
-velocity tool set 0 -0.3 0
+velocity tool set 0 -0.3 0 units box
 write_data start.data
 pair_style lj/cut 2.75
 pair_coeff 1 1 1.0 1.0 2.5

@@ -393,6 +393,12 @@ class Translator {
       c.fail(2, "velocity create is not translated: LAMMPS's random generator is its own",
              "write the velocities to the data file (write_data) and read them with read_data");
     if (c.words[2].text != "set") c.fail(2, "only 'velocity GROUP set VX VY VZ' is translated");
+    bool box_units = false;
+    for (std::size_t k = 6; k + 1 < c.words.size(); k += 2)
+      if (c.words[k].text == "units") box_units = c.words[k + 1].text == "box";
+    if (!box_units)
+      c.fail(2, "velocity set with units lattice (LAMMPS's default) is not translated",
+             "add 'units box'");
     velocity_sets_.push_back({c, c.words[1].text});
   }
 
@@ -641,8 +647,7 @@ std::string Translator::scenario(const std::string& input) const {
         f->command.fail(2, fmt::format("group '{}' is only part of the free atoms: macromd's "
                                        "fields act on whole bodies",
                                        f->group));
-    if (names.empty())
-      f->command.fail(2, fmt::format("group '{}' holds no free atoms", f->group));
+    if (names.empty()) f->command.fail(2, fmt::format("group '{}' holds no free atoms", f->group));
     out += fmt::format("bodies = [{}]\n", names);
   }
   out += walls;
