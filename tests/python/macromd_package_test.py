@@ -31,7 +31,7 @@ class FinishedRun(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.scratch = tempfile.mkdtemp()
-        cls.run = macromd.run(SCENARIO, out=os.path.join(cls.scratch, "run"), binary=BINARY,
+        cls.rundir = macromd.run(SCENARIO, out=os.path.join(cls.scratch, "run"), binary=BINARY,
                               threads=1)
 
     @classmethod
@@ -39,14 +39,14 @@ class FinishedRun(unittest.TestCase):
         shutil.rmtree(cls.scratch)
 
     def test_manifest_and_scenario(self):
-        self.assertTrue(self.run.complete)
-        self.assertEqual(self.run.manifest["steps"], 200)
-        self.assertEqual(self.run.manifest["thermo"], {"norm": "per-particle", "com": "removed"})
-        self.assertEqual(self.run.scenario["output"]["thermo_bodies"], ["slab", "tool"])
+        self.assertTrue(self.rundir.complete)
+        self.assertEqual(self.rundir.manifest["steps"], 200)
+        self.assertEqual(self.rundir.manifest["thermo"], {"norm": "per-particle", "com": "removed"})
+        self.assertEqual(self.rundir.scenario["output"]["thermo_bodies"], ["slab", "tool"])
 
     def test_thermo_columns_are_the_csv(self):
-        header, rows = read_csv_by_hand(self.run.file("thermo.csv"))
-        t = self.run.thermo
+        header, rows = read_csv_by_hand(self.rundir.file("thermo.csv"))
+        t = self.rundir.thermo
         self.assertEqual(list(t.keys()), header)
         self.assertEqual(len(t), 11)  # steps 0, 20, ..., 200
         self.assertEqual(t["step"].dtype, np.int64)
@@ -62,7 +62,7 @@ class FinishedRun(unittest.TestCase):
             t["no_such_column"]
 
     def test_fields_have_cell_coordinates(self):
-        windows = self.run.fields()
+        windows = self.rundir.fields()
         self.assertEqual([w.step for w in windows], [100, 200])
         w = windows[-1]
         self.assertEqual(w.cells, [5, 4])
@@ -77,15 +77,15 @@ class FinishedRun(unittest.TestCase):
         np.testing.assert_array_equal(rho[:, 1], w["number_density"][5:10])
 
     def test_profiles_and_probes(self):
-        profile = self.run.profiles()[-1]
+        profile = self.rundir.profiles()[-1]
         self.assertEqual(len(profile["distance"]), 8)
-        probes = self.run.probes()
+        probes = self.rundir.probes()
         np.testing.assert_array_equal(probes["step"], [100, 200])
         self.assertIn("p0.number_density", probes)
 
     def test_trajectory_frames_through_h5py_and_ase(self):
-        h5 = self.run.trajectory()
-        xyz = self.run.trajectory(self.run.file("trajectory.extxyz"))
+        h5 = self.rundir.trajectory()
+        xyz = self.rundir.trajectory(self.rundir.file("trajectory.extxyz"))
         self.assertEqual([f.step for f in h5], [0, 100, 200])
         self.assertEqual(len(xyz), 3)
         for a, b in zip(h5, xyz):
@@ -97,7 +97,7 @@ class FinishedRun(unittest.TestCase):
             import pandas  # noqa: F401
         except ImportError:
             self.skipTest("pandas is not installed")
-        self.assertEqual(list(self.run.thermo.frame().columns), list(self.run.thermo.keys()))
+        self.assertEqual(list(self.rundir.thermo.frame().columns), list(self.rundir.thermo.keys()))
 
 
 class PartlyWrittenRun(unittest.TestCase):
