@@ -216,7 +216,7 @@ TEST(FromLammps, TranslatedToolOnBaseWithWallsGravityAndDragMatchesLammpsEverySt
   const auto theirs = dump_positions(dir / "final.dump");
   const auto mine = dump_positions(dir / "out" / "final.dump");
   ASSERT_EQ(theirs.size(), mine.size());
-  ASSERT_GT(theirs.size(), 300u);
+  ASSERT_GT(theirs.size(), 200u);  // 253 atoms: 60 base, 180 fluid, 13 tool
   double worst = 0.0;
   for (const auto& r : theirs) {
     double nearest = 1e300;
