@@ -27,6 +27,13 @@ foreach(folder ${TEST_FOLDERS})
     PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endforeach()
 
+# The folders of src/macromd/ include each other only in the order docs/architecture.md gives
+# (## Layers); the self-test shows the check fails on an upward include and a cycle.
+add_test(NAME layering COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${CMAKE_SOURCE_DIR})
+add_test(NAME layering_selftest COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering_selftest.py)
+
 # The Python package (python/macromd) on real run directories, under Debian's /usr/bin/python3
 # (numpy, h5py, ASE).
 add_test(NAME Python.MacromdPackage

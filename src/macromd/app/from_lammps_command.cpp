@@ -1,5 +1,5 @@
 // `macromd from-lammps IN_FILE [--out SCENARIO] [--var NAME=VALUE ...]`: a LAMMPS input script as
-// a scenario (scenario/lammps_input.hpp, docs/from-lammps.md). The scenario is checked by
+// a scenario (app/lammps_input.hpp, docs/from-lammps.md). The scenario is checked by
 // reading it back before it is written, so what is written always loads.
 #include <fmt/format.h>
 
@@ -7,9 +7,9 @@
 #include <iostream>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/lammps_input.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
-#include "macromd/scenario/lammps_input.hpp"
 #include "macromd/scenario/parse.hpp"
 
 namespace macromd {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "macromd/core/system.hpp"
+#include "macromd/core/term_energy.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
 
 namespace macromd {
@@ -19,14 +20,6 @@ class ForceTerm {
   // .virial (sum over its pairs of r_ij (x) f_ij / 2, energy units). Positions are read-only.
   virtual void compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const = 0;
 };
-
-// The potential energy one force term added at a tally step: sum_i pe_i after the term minus
-// before it, so that the entries of a step add up to sum_i pe_i (the thermo's per-term columns).
-struct TermEnergy {
-  std::string_view term;  // ForceTerm::name(), a literal
-  double energy = 0.0;
-};
-using TermEnergies = std::vector<TermEnergy>;
 
 // The model's list of force terms, applied in order after zeroing the forces.
 template <int D>

@@ -17,7 +17,6 @@
 #include <sstream>
 #include <utility>
 
-#include "macromd/scenario/import_resolution.hpp"
 #include "macromd/scenario/overrides.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_reader.hpp"
@@ -78,9 +77,9 @@ const Names kTrajectoryColumns = {"id",       "species", "group",          "posi
                                   "velocity", "force",   "kinetic_energy", "potential_energy",
                                   "speed",    "virial",  "coordination",   "damage"};
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
-// [output] keys of the contact analysis (analysis/damage.hpp, docs/fields.md).
+// [output] keys of the contact analysis (observe/damage.hpp, docs/fields.md).
 const Names kContactKeys = {"contact_distance", "fragments"};
-// [output] keys of the thermo log's conventions and per-body columns (analysis/thermo.hpp).
+// [output] keys of the thermo log's conventions and per-body columns (observe/thermo.hpp).
 const Names kThermoKeys = {"thermo_norm", "thermo_com", "thermo_bodies"};
 const Names kThermoNorms = {"per-particle", "extensive"};
 const Names kThermoComs = {"removed", "kept"};
@@ -183,6 +182,8 @@ Names name_list(const TableReader& r, std::string_view key, const Names& allowed
   return *value;
 }
 
+constinit ImportResolver import_resolver = nullptr;
+
 class Validator {
  public:
   Validator(const toml::table& document, std::string file, std::filesystem::path base_dir)
@@ -199,7 +200,12 @@ class Validator {
     read_pairs();
     read_stages();
     read_bodies();
-    resolve_imports(scenario_);
+    if (import_resolver != nullptr) {
+      import_resolver(scenario_);
+    } else if (!scenario_.box.from.empty()) {
+      throw InputError("box.from: this program cannot read imported files at load time",
+                       scenario_.box.origin.of("from"), "write [box] lo and hi");
+    }
     read_thermostat_bodies();
     read_gravity();
     read_drag();
@@ -1001,7 +1007,7 @@ class Validator {
 
   // [units]: either sigma, epsilon and mass, or a macroscopic description of one body (size or
   // spacing, density, sound_speed or youngs_modulus). Whether `size` fits the body's shape is
-  // checked where shapes are known (engine/scenario_units.cpp).
+  // checked where shapes are known (setup/scenario_units.cpp).
   void read_units() {
     if (!root_.has("units")) return;
     const TableReader r = root_.sub("units", "[units]");
@@ -1106,6 +1112,8 @@ class Validator {
 };
 
 }  // namespace
+
+void set_import_resolver(ImportResolver resolver) { import_resolver = resolver; }
 
 Scenario parse_scenario(std::string_view text, const std::string& source_name,
                         const std::string& base_dir, const std::vector<Override>& overrides) {

@@ -31,6 +31,13 @@ struct Override {
                                       const std::string& base_dir,
                                       const std::vector<Override>& overrides = {});
 
+// What a scenario takes from its imported files at load time ([box] from, import.masses; see
+// io/import_resolution.hpp) needs their formats, which io/ knows and scenario/ may not include:
+// io/import_resolution.cpp registers its function here when it is linked in. Without one, a
+// scenario with `[box] from` is refused.
+using ImportResolver = void (*)(Scenario&);
+void set_import_resolver(ImportResolver resolver);
+
 // The scenario with every default filled in, as TOML that load_scenario reads back to the same
 // Scenario (imports by absolute path, stages by steps). Written as scenario.resolved.toml.
 [[nodiscard]] std::string to_resolved_toml(const Scenario& scenario);

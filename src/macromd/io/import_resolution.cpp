@@ -1,4 +1,4 @@
-#include "macromd/scenario/import_resolution.hpp"
+#include "macromd/io/import_resolution.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +9,7 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/io/extxyz.hpp"
+#include "macromd/scenario/parse.hpp"
 
 namespace macromd {
 namespace {
@@ -124,6 +125,10 @@ void apply_masses(Scenario& s, const std::map<std::string, LammpsData>& files) {
     }
   }
 }
+
+// Linked in wherever models are built (setup/build_model uses import_selects), so every
+// program that loads scenarios to run them resolves their imports.
+[[maybe_unused]] const bool kRegistered = (set_import_resolver(&resolve_imports), true);
 
 }  // namespace
 

@@ -1,4 +1,4 @@
-#include "macromd/scenario/lammps_input.hpp"
+#include "macromd/app/lammps_input.hpp"
 
 #include <fmt/format.h>
 

@@ -13,8 +13,9 @@
 
 namespace macromd {
 
-// Fills scenario.box from `box.from`, applies or checks imported masses, and appends warnings
-// to scenario.warnings. Throws InputError at the scenario key at fault.
+// Registered with scenario/parse.hpp's set_import_resolver, so load_scenario calls it after the
+// bodies are read. Fills scenario.box from `box.from`, applies or checks imported masses, and
+// appends warnings to scenario.warnings. Throws InputError at the scenario key at fault.
 void resolve_imports(Scenario& scenario);
 
 // Whether `atom` is one of the atoms that `import` selects by type and id.

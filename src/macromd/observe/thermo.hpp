@@ -30,10 +30,10 @@
 #include <string>
 #include <vector>
 
-#include "macromd/analysis/fragments.hpp"
-#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/system.hpp"
-#include "macromd/force/force_term.hpp"
+#include "macromd/core/term_energy.hpp"
+#include "macromd/observe/fragments.hpp"
+#include "macromd/observe/tool_ledger.hpp"
 
 namespace macromd {
 
