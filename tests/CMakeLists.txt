@@ -33,3 +33,16 @@ add_test(NAME layering COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py ${CMAKE_SOURCE_DIR})
 add_test(NAME layering_selftest COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering_selftest.py)
+
+# The Python package (python/macromd) on real run directories, under Debian's /usr/bin/python3
+# (numpy, h5py, ASE).
+add_test(NAME Python.MacromdPackage
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/macromd_package_test.py
+          $<TARGET_FILE:macromd_cli> ${CMAKE_SOURCE_DIR})
+set_tests_properties(Python.MacromdPackage PROPERTIES TIMEOUT 300
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+add_test(NAME Python.ExamplePlot
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/examples/python/plot_run.py
+          --binary $<TARGET_FILE:macromd_cli> --out ${CMAKE_CURRENT_BINARY_DIR}/python_example)
+set_tests_properties(Python.ExamplePlot PROPERTIES TIMEOUT 300
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")

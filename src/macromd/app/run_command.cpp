@@ -31,6 +31,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   validate_outputs(scenario);
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
+  auto term_energies = std::make_shared<TermEnergies>();  // the thermo's per-term columns
+  model.forces.record_term_energies(term_energies);
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
   for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
   prepare_from_scenario(sim,
@@ -64,6 +66,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   manifest.particles = static_cast<std::int64_t>(particles);
   manifest.planned_steps = scenario.total_steps();
   if (units) manifest.units = units->units;
+  manifest.thermo_norm = scenario.output.thermo_norm;
+  manifest.thermo_com = scenario.output.thermo_com;
   write_manifest(in_dir("manifest.json"), manifest);
 
   const std::int64_t last_step = sim.system().step + scenario.total_steps();
@@ -79,6 +83,17 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                                                options.quiet ? nullptr : &std::cout);
   thermo->set_final_step(last_step);
   thermo->set_time_unit_si(tau_si);
+  ThermoOptions thermo_options;
+  thermo_options.term_energies = term_energies;
+  thermo_options.extensive = scenario.output.thermo_norm == "extensive";
+  thermo_options.com_removed = scenario.output.thermo_com == "removed";
+  for (const std::string& name : scenario.output.thermo_bodies) {
+    // Groups are the bodies, in order (build_model).
+    for (std::size_t b = 0; b < scenario.bodies.size(); ++b)
+      if (scenario.bodies[b].name == name) thermo_options.bodies.push_back(static_cast<int>(b));
+    thermo_options.names.push_back(name);
+  }
+  thermo->set_options(std::move(thermo_options));
   for (const OutputSpec& spec : scenario.output.trajectories) {
     auto writer = make_trajectory_writer<D>(spec, dir);
     writer->set_final_step(last_step);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "macromd/core/system.hpp"
+#include "macromd/core/term_energy.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
 
 namespace macromd {
@@ -27,9 +28,12 @@ class ForceField {
   void add(std::unique_ptr<ForceTerm<D>> term) { terms_.push_back(std::move(term)); }
   void compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const;
   [[nodiscard]] const std::vector<std::unique_ptr<ForceTerm<D>>>& terms() const { return terms_; }
+  // Where tally steps record each term's energy (shared with the thermo log); none: not kept.
+  void record_term_energies(std::shared_ptr<TermEnergies> out) { term_energies_ = std::move(out); }
 
  private:
   std::vector<std::unique_ptr<ForceTerm<D>>> terms_;
+  std::shared_ptr<TermEnergies> term_energies_;
 };
 
 }  // namespace macromd
