@@ -8,6 +8,7 @@
 
 #include "macromd/app/commands.hpp"
 #include "macromd/app/compare_command.hpp"
+#include "macromd/app/keys_command.hpp"
 #include "macromd/app/sweep_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
@@ -151,6 +152,12 @@ int main(int argc, char** argv) {
       "--force", sweep.force,
       "replace an existing sweep directory that macromd made (with its sweep.json)");
 
+  std::string keys_prefix;
+  CLI::App* keys_cmd = app.add_subcommand(
+      "keys", "list the scenario keys: type, range, default, meaning (docs/scenario.md)");
+  keys_cmd->add_option("prefix", keys_prefix,
+                       "only keys whose path starts with this (output.image)");
+
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
@@ -166,6 +173,7 @@ int main(int argc, char** argv) {
     if (*init_cmd) return init_command(init, init_out);
     if (*units_cmd) return units_command(units, unit_sizes);
     if (*render_cmd) return render_command(render);
+    if (*keys_cmd) return keys_command(keys_prefix);
     if (*demo) return run_demo(cells, steps, interval);
     if (*compare_cmd) {
       if (*time_opt) compare.time = compare_time;

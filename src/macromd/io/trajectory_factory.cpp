@@ -14,7 +14,9 @@
 #include "macromd/io/lammps_dump.hpp"
 #include "macromd/io/trajectory_columns.hpp"
 #include "macromd/io/vtu_writer.hpp"
-#include "macromd/scenario/toml_reader.hpp"
+#include "macromd/scenario/output_options.hpp"
+#include "macromd/scenario/schema.hpp"
+#include "macromd/scenario/suggest.hpp"
 
 namespace macromd {
 namespace {
@@ -36,18 +38,20 @@ constexpr Format kFormats[] = {
 [[nodiscard]] const Format& find_format(const OutputSpec& spec) {
   for (const Format& f : kFormats)
     if (f.name == spec.format) return f;
+  // The formats the parser allows (scenario/schema.cpp), each of which has a row above.
+  const std::vector<std::string>& names = schema_choices("output.trajectory", "format");
+  const std::vector<std::string> all_but_last(names.begin(), names.end() - 1);
   throw InputError(fmt::format("'{}' is not a trajectory format", spec.format),
-                   spec.origin.of("format"), "use extxyz, lammps-dump, vtu, h5md or lammps-data");
+                   spec.origin.of("format"),
+                   fmt::format("use {} or {}", join(all_but_last), names.back()));
 }
 
 // The value of option `key` (TOML text) parsed as TOML, or nullopt when it is not of type T.
 template <class T>
 [[nodiscard]] std::optional<T> option_value(const OutputSpec& spec, const std::string& key) {
-  try {
-    const toml::table t = toml::parse("value = " + spec.options.at(key));
-    if (const auto v = t["value"].value_exact<T>()) return *v;
-  } catch (const toml::parse_error&) {
-  }
+  OutputOptions options(spec, "output.trajectory");
+  if (const toml::node* n = options.node(key))
+    if (const auto v = n->value_exact<T>()) return *v;
   return std::nullopt;
 }
 
@@ -89,15 +93,10 @@ void check_lammps_data_columns(const OutputSpec& spec,
 
 // A TOML string value given as TOML text ("\"run.extxyz\"").
 [[nodiscard]] std::string option_string(const OutputSpec& spec, const std::string& key) {
-  const std::string& text = spec.options.at(key);
-  const SourcePosition where = spec.origin.of(key);
-  try {
-    const toml::table t = toml::parse("value = " + text);
-    if (const auto* s = t["value"].as_string()) return s->get();
-  } catch (const toml::parse_error&) {
-  }
-  throw InputError(fmt::format("trajectory {}: expected a string, got {}", key, text), where,
-                   fmt::format("write {} = \"name\"", key));
+  if (const auto s = option_value<std::string>(spec, key)) return *s;
+  throw InputError(
+      fmt::format("trajectory {}: expected a string, got {}", key, spec.options.at(key)),
+      spec.origin.of(key), fmt::format("write {} = \"name\"", key));
 }
 
 }  // namespace

@@ -10,92 +10,17 @@
 #include "macromd/core/error.hpp"
 #include "macromd/core/units.hpp"
 #include "macromd/render/movie.hpp"
+#include "macromd/scenario/output_options.hpp"
+#include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 
 namespace macromd {
 namespace {
 
-const std::vector<std::string> kKnownKeys = {
-    "colormap",        "size",  "view", "view_direction", "slice", "range", "scale_bar", "title",
-    "highlight_tools", "movie", "fps",  "directory"};
-const std::vector<std::string> kColorBy = {
-    "species", "group", "speed", "kinetic_energy", "potential_energy", "coordination", "damage"};
 const std::vector<std::string> kAxes = {"x", "y", "z"};
 constexpr int kMinSize = 16;
 constexpr int kMaxSize = 16384;  // 1 GiB of pixels at most; cairo's own limit is 32767
-
-// The options of one [[output.image]], each a TOML value as text, read back with toml++ and
-// checked; errors point at where the key was written.
-class Options {
- public:
-  explicit Options(const OutputSpec& spec) : spec_(spec) {}
-
-  [[noreturn]] void fail(const std::string& key, std::string_view message,
-                         std::string hint = {}) const {
-    throw InputError(fmt::format("output.image.{}: {}", key, message), spec_.origin.of(key),
-                     std::move(hint));
-  }
-
-  // The value of `key`, or nullptr when it was not given.
-  const toml::node* node(const std::string& key) {
-    const auto it = spec_.options.find(key);
-    if (it == spec_.options.end()) return nullptr;
-    auto [slot, inserted] = parsed_.try_emplace(key);
-    if (inserted) {
-      try {
-        slot->second = toml::parse("value = " + it->second);
-      } catch (const toml::parse_error& e) {
-        fail(key, fmt::format("cannot read '{}': {}", it->second, e.description()));
-      }
-    }
-    return slot->second.get("value");
-  }
-
-  std::optional<std::string> string(const std::string& key) {
-    const toml::node* n = node(key);
-    if (n == nullptr) return std::nullopt;
-    if (!n->is_string()) fail(key, fmt::format("expected a string, got {}", describe(*n)));
-    return n->as_string()->get();
-  }
-
-  std::optional<bool> boolean(const std::string& key) {
-    const toml::node* n = node(key);
-    if (n == nullptr) return std::nullopt;
-    if (!n->is_boolean()) fail(key, fmt::format("expected true or false, got {}", describe(*n)));
-    return n->as_boolean()->get();
-  }
-
-  std::optional<std::int64_t> integer(const std::string& key) {
-    const toml::node* n = node(key);
-    if (n == nullptr) return std::nullopt;
-    if (!n->is_integer()) fail(key, fmt::format("expected an integer, got {}", describe(*n)));
-    return n->as_integer()->get();
-  }
-
-  // An array of `count` finite numbers; `shape` shows the expected form in messages.
-  std::optional<std::vector<double>> numbers(const std::string& key, std::size_t count,
-                                             std::string_view shape) {
-    const toml::node* n = node(key);
-    if (n == nullptr) return std::nullopt;
-    const toml::array* a = n->as_array();
-    if (a == nullptr || a->size() != count)
-      fail(key, fmt::format("expected {}, got {}", shape,
-                            a ? fmt::format("{} values", a->size()) : describe(*n)));
-    std::vector<double> out;
-    for (const toml::node& e : *a) {
-      const auto value = e.value<double>();  // integers are promoted
-      if (!(e.is_number() && value && std::isfinite(*value)))
-        fail(key, fmt::format("expected {} with finite numbers, got {}", shape, describe(e)));
-      out.push_back(*value);
-    }
-    return out;
-  }
-
- private:
-  const OutputSpec& spec_;
-  std::map<std::string, toml::table> parsed_;
-};
 
 std::string quantity_label(const std::string& color_by) {
   if (color_by == "kinetic_energy") return "kinetic energy";
@@ -106,20 +31,25 @@ std::string quantity_label(const std::string& color_by) {
 }  // namespace
 
 ImageSettings read_image_settings(const OutputSpec& spec, int dimension) {
-  Options options(spec);
+  // The options of one [[output.image]], each a TOML value as text (scenario/schema.cpp: the
+  // parser keeps colormap and size, checked, and passes the renderer's own keys on).
+  OutputOptions options(spec, "output.image");
+  std::vector<std::string> known = schema_passed_on_keys("output.image");
+  known.insert(known.begin(), {"colormap", "size"});
+  const std::vector<std::string>& color_by = schema_choices("output.image", "color_by");
   ImageSettings out;
   for (const auto& [key, text] : spec.options) {
-    if (std::find(kKnownKeys.begin(), kKnownKeys.end(), key) == kKnownKeys.end())
-      options.fail(key, "unknown image option", suggestion_hint(key, kKnownKeys, "known options"));
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      options.fail(key, "unknown image option", suggestion_hint(key, known, "known options"));
   }
 
   if (spec.columns.size() > 1)
     options.fail("color_by",
                  fmt::format("expected one colour quantity, got {}", spec.columns.size()));
   if (!spec.columns.empty()) out.color_by = spec.columns.front();
-  if (std::find(kColorBy.begin(), kColorBy.end(), out.color_by) == kColorBy.end())
+  if (std::find(color_by.begin(), color_by.end(), out.color_by) == color_by.end())
     options.fail("color_by", fmt::format("unknown colour quantity '{}'", out.color_by),
-                 suggestion_hint(out.color_by, kColorBy, "expected one of"));
+                 suggestion_hint(out.color_by, color_by, "expected one of"));
   const bool by_quantity = out.color_by != "species" && out.color_by != "group";
 
   RenderSettings& r = out.render;
@@ -145,7 +75,7 @@ ImageSettings read_image_settings(const OutputSpec& spec, int dimension) {
     r.height = static_cast<int>(h);
   }
 
-  if (const auto v = options.numbers("view", 4, "[x_lo, y_lo, x_hi, y_hi]")) {
+  if (const auto v = options.shaped_numbers("view", 4, "[x_lo, y_lo, x_hi, y_hi]")) {
     if (!((*v)[2] > (*v)[0] && (*v)[3] > (*v)[1]))
       options.fail("view", fmt::format("needs x_lo < x_hi and y_lo < y_hi, got [{}, {}, {}, {}]",
                                        (*v)[0], (*v)[1], (*v)[2], (*v)[3]));
@@ -166,7 +96,8 @@ ImageSettings read_image_settings(const OutputSpec& spec, int dimension) {
         options.fail("view_direction", fmt::format("unknown axis '{}'", s->get()),
                      "expected \"x\", \"y\", \"z\" or a vector [dx, dy, dz]");
     } else {
-      const auto d = options.numbers("view_direction", 3, "\"x\", \"y\", \"z\" or [dx, dy, dz]");
+      const auto d =
+          options.shaped_numbers("view_direction", 3, "\"x\", \"y\", \"z\" or [dx, dy, dz]");
       projection = direction_projection({(*d)[0], (*d)[1], (*d)[2]});
       if (!projection) options.fail("view_direction", "the direction vector is zero");
     }
@@ -174,12 +105,12 @@ ImageSettings read_image_settings(const OutputSpec& spec, int dimension) {
   } else if (dimension == 3) {
     r.projection = *axis_projection("z");
   }
-  if (const auto s = options.numbers("slice", 2, "[lo, hi]")) {
+  if (const auto s = options.shaped_numbers("slice", 2, "[lo, hi]")) {
     if (!((*s)[1] >= (*s)[0]))
       options.fail("slice", fmt::format("needs lo <= hi, got [{}, {}]", (*s)[0], (*s)[1]));
     r.slice = std::array<double, 2>{(*s)[0], (*s)[1]};
   }
-  if (const auto range = options.numbers("range", 2, "[min, max]")) {
+  if (const auto range = options.shaped_numbers("range", 2, "[min, max]")) {
     if (!by_quantity)
       options.fail("range",
                    fmt::format("applies to colouring by a quantity, not by {}", out.color_by));

@@ -90,6 +90,25 @@ std::optional<std::vector<double>> OutputOptions::numbers(const std::string& key
   return out;
 }
 
+std::optional<std::vector<double>> OutputOptions::shaped_numbers(const std::string& key,
+                                                                 std::size_t count,
+                                                                 std::string_view shape) {
+  const toml::node* n = node(key);
+  if (n == nullptr) return std::nullopt;
+  const toml::array* a = n->as_array();
+  if (a == nullptr || a->size() != count)
+    fail(key, fmt::format("expected {}, got {}", shape,
+                          a ? fmt::format("{} values", a->size()) : describe(*n)));
+  std::vector<double> out;
+  for (const toml::node& e : *a) {
+    const auto value = e.value<double>();  // integers are promoted
+    if (!(e.is_number() && value && std::isfinite(*value)))
+      fail(key, fmt::format("expected {} with finite numbers, got {}", shape, describe(e)));
+    out.push_back(*value);
+  }
+  return out;
+}
+
 std::optional<std::vector<std::string>> OutputOptions::strings(const std::string& key) {
   const toml::node* n = node(key);
   if (n == nullptr) return std::nullopt;

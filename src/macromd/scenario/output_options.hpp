@@ -1,7 +1,8 @@
 #pragma once
-// The options of an output that its writer checks (fields, profiles, probes): the parser keeps
-// each as TOML text (OutputSpec::options); this reads them back, typed, and throws InputError at
-// the position where the key was written, naming it `<label>.<key>`.
+// The options of an output that its writer checks (trajectories, images, fields, profiles,
+// probes): the parser keeps each as TOML text (OutputSpec::options; which keys, says
+// scenario/schema.cpp); this reads them back, typed, and throws InputError at the position where
+// the key was written, naming it `<label>.<key>`. The one reader of OutputSpec::options.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -40,6 +41,10 @@ class OutputOptions {
   // An array of finite numbers; exactly `count` of them unless count is 0.
   [[nodiscard]] std::optional<std::vector<double>> numbers(const std::string& key,
                                                            std::size_t count);
+  // The same, where messages show the expected form `shape` ("[lo, hi]") instead.
+  [[nodiscard]] std::optional<std::vector<double>> shaped_numbers(const std::string& key,
+                                                                  std::size_t count,
+                                                                  std::string_view shape);
   [[nodiscard]] std::optional<std::vector<std::string>> strings(const std::string& key);
   // An array of arrays of `count` finite numbers each (points).
   [[nodiscard]] std::optional<std::vector<std::vector<double>>> points(const std::string& key,

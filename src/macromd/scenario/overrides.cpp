@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_text.hpp"
 
@@ -53,30 +54,16 @@ struct Kind {
   bool default_names;  // unnamed elements are called "<singular><n>"
 };
 
+// From the schema's arrays of tables (scenario/schema.cpp): "probe" -> probe, probes.
 Kind kind_of(const std::string& key) {
-  if (key == "body") return {"body", "bodies", true};
-  if (key == "stage") return {"stage", "stages", true};
-  if (key == "species") return {"species", "species", false};
-  if (key == "pair") return {"pair", "pairs", false};
-  if (key == "trajectory") return {"trajectory", "trajectories", false};
-  if (key == "image") return {"image", "images", false};
-  if (key == "field") return {"field", "fields", false};
-  if (key == "parts") return {"part", "parts", false};
-  if (key == "gravity") return {"gravity", "gravity tables", false};
-  if (key == "drag") return {"drag", "drag tables", false};
-  if (key == "wall") return {"wall", "walls", true};
-  if (key == "explosion") return {"explosion", "explosions", true};
+  if (const SectionSpec* section = schema_array_named(key))
+    return {section->singular, section->plural, section->default_names};
   return {"element", "elements", false};
 }
 
 // The arrays of tables a scenario has; a path through one that does not exist yet names an
 // element that is not there.
-bool is_table_array_path(const std::string& path) {
-  static const std::vector<std::string> paths = {
-      "stage",     "species",           "pair",         "body",        "gravity", "drag", "wall",
-      "explosion", "output.trajectory", "output.image", "output.field"};
-  return std::find(paths.begin(), paths.end(), path) != paths.end();
-}
+bool is_table_array_path(const std::string& path) { return schema_is_table_array(path); }
 
 std::string element_name(const toml::node& element, const Kind& kind, std::size_t index) {
   if (const auto* table = element.as_table()) {

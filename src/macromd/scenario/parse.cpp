@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "macromd/scenario/overrides.hpp"
+#include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 #include "macromd/scenario/toml_text.hpp"
@@ -28,74 +29,53 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-const Names kSections = {"simulation", "stage", "box",  "species",   "pair",   "body",
-                         "gravity",    "drag",  "wall", "explosion", "output", "units"};
-const Names kSimulationKeys = {"name",
-                               "dimension",
-                               "seed",
-                               "timestep",
-                               "skin",
-                               "cutoff",
-                               "min_start_distance",
-                               "allow_close_start"};
-const Names kStageKeys = {"name", "steps", "time", "tools_move", "thermostat"};
-const Names kThermostatKeys = {"type", "temperature", "every", "damping", "bodies"};
-const Names kThermostatTypes = {"rescale", "langevin"};
-const Names kBoxKeys = {"lo", "hi", "boundary"};
-const Names kBoundaries = {"periodic", "reflecting", "open"};
-const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
-const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
-const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",        "velocity",
-                         "temperature", "role",    "start", "stop",    "allow_overlap", "bonds"};
-const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj", "join"};
-const Names kGravityKeys = {"g", "species", "bodies"};
-const Names kDragKeys = {"gamma", "species", "bodies"};
-const Names kWallKeys = {"name",  "axis",   "position", "side",  "kind", "epsilon",
-                         "sigma", "cutoff", "velocity", "start", "stop", "species"};
-const Names kWallKinds = {"lj93", "lj104", "reflecting"};
-const Names kWallSides = {"lo", "hi", "both"};
-const Names kAxes = {"x", "y", "z"};
-const Names kExplosionKeys = {"name", "time", "region", "center", "energy", "mode"};
-const Names kExplosionModes = {"radial", "thermal"};
-const Names kRoles = {"free", "fixed", "tool"};
-const Names kShapeTypes = {"rectangle", "box",        "disc",  "sphere",    "ring",
-                           "polygon",   "half-space", "union", "difference"};
-const Names kShapeKeys = {"type",         "lo",       "hi",    "center", "radius",
-                          "inner_radius", "vertices", "point", "normal", "parts"};
-const Names kLatticeTypes = {"hex", "square", "fcc", "bcc", "sc", "random"};
-const Names kLatticeKeys = {"type", "spacing", "density", "count", "min_distance", "origin"};
-const Names kImportFormats = {"lammps-data", "extxyz"};
-const Names kImportKeys = {"format", "file", "species_map", "velocities"};
-const Names kOutputKeys = {"thermo", "trajectory", "image", "field", "profile", "probe"};
-const Names kTrajectoryFormats = {"extxyz", "lammps-dump", "vtu", "h5md", "lammps-data"};
-const Names kTrajectoryKeys = {"format", "every", "columns"};
+// Keys and names come from the schema (scenario/schema.cpp), where each is declared once.
+const Names kSections = schema_top_sections();
+const Names kSimulationKeys = schema_keys("simulation");
+const Names kStageKeys = schema_keys("stage");
+const Names kThermostatKeys = schema_keys("stage.thermostat");
+const Names kThermostatTypes = schema_choices("stage.thermostat", "type");
+const Names kBoxKeys = schema_keys("box");
+const Names kBoundaries = schema_choices("box", "boundary");
+const Names kSpeciesKeys = schema_keys("species");
+const Names kPairKeys = schema_keys("pair");
+const Names kBodyKeys = schema_keys("body");
+const Names kBondKeys = schema_keys("body.bonds");
+const Names kGravityKeys = schema_keys("gravity");
+const Names kDragKeys = schema_keys("drag");
+const Names kWallKeys = schema_keys("wall");
+const Names kWallKinds = schema_choices("wall", "kind");
+const Names kWallSides = schema_choices("wall", "side");
+const Names kAxes = schema_choices("wall", "axis");
+const Names kExplosionKeys = schema_keys("explosion");
+const Names kExplosionModes = schema_choices("explosion", "mode");
+const Names kRoles = schema_choices("body", "role");
+const Names kShapeTypes = schema_choices("body.shape", "type");
+const Names kShapeKeys = schema_keys("body.shape");
+const Names kLatticeTypes = schema_choices("body.lattice", "type");
+const Names kLatticeKeys = schema_keys("body.lattice");
+const Names kImportFormats = schema_choices("body.import", "format");
+const Names kImportKeys = schema_keys("body.import");
+const Names kOutputKeys = schema_keys("output");
+const Names kTrajectoryFormats = schema_choices("output.trajectory", "format");
+const Names kTrajectoryKeys = schema_keys("output.trajectory");
 // Trajectory keys that the writer checks itself (io/trajectory_factory.hpp): passed on as TOML
 // text.
-const Names kTrajectoryOptionKeys = {"file", "compression", "final"};
-const Names kTrajectoryColumns = {"id",       "species", "group",          "position",
-                                  "velocity", "force",   "kinetic_energy", "potential_energy",
-                                  "speed",    "virial",  "coordination",   "damage"};
+const Names kTrajectoryOptionKeys = schema_passed_on_keys("output.trajectory");
+const Names kTrajectoryColumns = schema_choices("output.trajectory", "columns");
 const Names kDefaultTrajectoryColumns = {"id", "species", "position", "velocity"};
-// [output] keys of the contact analysis (observe/damage.hpp, docs/fields.md).
-const Names kContactKeys = {"contact_distance", "fragments"};
-const Names kImageFormats = {"png"};
-const Names kImageKeys = {"format", "every", "color_by", "colormap", "size"};
+const Names kImageFormats = schema_choices("output.image", "format");
+const Names kImageKeys = schema_keys("output.image");
 // Image keys that the renderer checks itself (docs/rendering.md): passed on as TOML text.
-const Names kRendererKeys = {"view",  "view_direction",  "slice", "range", "scale_bar",
-                             "title", "highlight_tools", "movie", "fps",   "directory"};
-const Names kColorBy = {"species",          "group",        "speed", "kinetic_energy",
-                        "potential_energy", "coordination", "damage"};
-const Names kColormaps = {"viridis", "magma", "diverging"};
+const Names kRendererKeys = schema_passed_on_keys("output.image");
+const Names kColorBy = schema_choices("output.image", "color_by");
+const Names kColormaps = schema_choices("output.image", "colormap");
 // Cell-averaged outputs (docs/fields.md): the parser checks the keys and `every`; the values
 // are passed on as TOML text and checked by app/field_settings.cpp, which knows the box.
-const Names kFieldKeys = {"every",    "samples", "cell_size",  "min_samples",
-                          "fields",   "name",    "images",     "arrows",
-                          "colormap", "size",    "slice_axis", "slice_position"};
-const Names kProfileKeys = {"every", "samples", "min_samples", "fields", "name",
-                            "start", "end",     "bins",        "width"};
-const Names kProbeKeys = {"every", "samples", "min_samples", "fields", "name", "points", "radius"};
-const Names kUnitsKeys = {"sigma",   "epsilon", "mass",        "body",           "size",
-                          "spacing", "density", "sound_speed", "youngs_modulus", "thickness"};
+const Names kFieldKeys = schema_keys("output.field");
+const Names kProfileKeys = schema_keys("output.profile");
+const Names kProbeKeys = schema_keys("output.probe");
+const Names kUnitsKeys = schema_keys("units");
 const Names kUnitsDirectKeys = {"sigma", "epsilon", "mass"};
 const Names kUnitsMacroKeys = {"body",    "size",        "spacing",
                                "density", "sound_speed", "youngs_modulus"};
@@ -863,18 +843,14 @@ class Validator {
       return;
     }
     const TableReader r = root_.sub("output", "[output]");
-    Names output_keys = kOutputKeys;
-    output_keys.insert(output_keys.end(), kContactKeys.begin(), kContactKeys.end());
-    r.allow_only(output_keys);
+    r.allow_only(kOutputKeys);
     out.thermo = r.integer("thermo").value_or(out.thermo);
     r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
             "0 logs only the first and last step");
     out.contact_distance = positive(r, "contact_distance", out.contact_distance);
     out.fragments = r.boolean("fragments").value_or(out.fragments);
     for (const auto& t : r.tables("trajectory")) {
-      Names keys = kTrajectoryKeys;
-      keys.insert(keys.end(), kTrajectoryOptionKeys.begin(), kTrajectoryOptionKeys.end());
-      OutputSpec spec = read_output_spec(t, keys, kTrajectoryFormats, "trajectory");
+      OutputSpec spec = read_output_spec(t, kTrajectoryKeys, kTrajectoryFormats, "trajectory");
       spec.columns =
           name_list(t, "columns", kTrajectoryColumns, "column", kDefaultTrajectoryColumns);
       for (const std::string& key : kTrajectoryOptionKeys)
@@ -887,9 +863,7 @@ class Validator {
       out.trajectories.push_back(std::move(spec));
     }
     for (const auto& t : r.tables("image")) {
-      Names keys = kImageKeys;
-      keys.insert(keys.end(), kRendererKeys.begin(), kRendererKeys.end());
-      OutputSpec spec = read_output_spec(t, keys, kImageFormats, "image");
+      OutputSpec spec = read_output_spec(t, kImageKeys, kImageFormats, "image");
       for (const std::string& key : kRendererKeys)
         if (const auto* node = t.find(key)) {
           std::ostringstream text;
