@@ -142,13 +142,13 @@ TEST(Schema, ParserRefusesWhatTheSchemaLacksAndTakesWhatItHas) {
   // Every declared choice of the image colouring is accepted...
   for (const std::string& q : schema_choices("output.image", "color_by")) {
     EXPECT_NO_THROW((void)parse_scenario(
-        base + "[[output.image]]\nevery = 5\ncolor_by = \"" + q + "\"\n", "s.toml"))
+        base + "[[output.image]]\nevery = 5\ncolor_by = \"" + q + "\"\n", "s.toml", ""))
         << q;
   }
   // ... and a name the schema does not list is not.
   try {
     (void)parse_scenario(base + "[[output.image]]\nevery = 5\ncolor_by = \"temperature\"\n",
-                         "s.toml");
+                         "s.toml", "");
     ADD_FAILURE() << "an undeclared colour quantity was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown colour quantity 'temperature'"),
@@ -156,7 +156,7 @@ TEST(Schema, ParserRefusesWhatTheSchemaLacksAndTakesWhatItHas) {
         << e.what();
   }
   // Every declared [simulation] key is known to the parser.
-  EXPECT_NO_THROW((void)parse_scenario(base + "\n", "s.toml"));
+  EXPECT_NO_THROW((void)parse_scenario(base + "\n", "s.toml", ""));
   for (const std::string& key : schema_keys("simulation")) {
     if (key == "dimension") continue;
     try {
