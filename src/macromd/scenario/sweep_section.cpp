@@ -5,13 +5,13 @@
 #include <set>
 #include <sstream>
 
+#include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 
 namespace macromd {
 namespace {
 
-const std::vector<std::string> kSweepKeys = {"name",    "set",    "x",
-                                             "x_label", "curves", "curve_divisor"};
+const std::vector<std::string> kSweepKeys = schema_keys("sweep");
 
 // A value as toml++ prints it, which reads back as the same value in a --set.
 std::string text_of(const toml::node& node) {
