@@ -23,6 +23,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # H5MD trajectories (io/h5md_file.cpp is the only user of the HDF5 C API).
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+# The HTTP server of `macromd view` (app/view/ is the only user).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MACROMD_NATIVE)
@@ -49,6 +51,11 @@ add_library(macromd STATIC ${MACROMD_SOURCES})
 target_include_directories(macromd PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(macromd PUBLIC OpenMP::OpenMP_CXX fmt::fmt PkgConfig::CAIRO)
 target_link_libraries(macromd PRIVATE PkgConfig::HDF5)
+# Only app/view/ sees <httplib.h> and its defines (they change the library's class layout), so the
+# flags go on those files alone and the rest of the build is untouched by them.
+file(GLOB MACROMD_VIEW_SOURCES CONFIGURE_DEPENDS src/macromd/app/view/*.cpp)
+set_source_files_properties(${MACROMD_VIEW_SOURCES} PROPERTIES COMPILE_OPTIONS "${HTTPLIB_CFLAGS}")
+target_link_libraries(macromd PRIVATE ${HTTPLIB_LINK_LIBRARIES})
 
 add_executable(macromd_cli src/macromd/app/main.cpp)
 set_target_properties(macromd_cli PROPERTIES OUTPUT_NAME macromd)
@@ -58,6 +65,8 @@ if(MACROMD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The page of `macromd view`, and its browser tests.
+add_subdirectory(viewer)
 if(MACROMD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -9,6 +9,7 @@
 #include "macromd/app/commands.hpp"
 #include "macromd/app/compare_command.hpp"
 #include "macromd/app/sweep_command.hpp"
+#include "macromd/app/view/view_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/lennard_jones.hpp"
@@ -147,6 +148,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   sweep_cmd->add_flag("--force", sweep.force, "replace an existing sweep directory");
 
+  ViewCommandOptions view;
+  CLI::App* view_cmd = app.add_subcommand(
+      "view", "browse a run (particles, fields, thermo) or edit a scenario in the browser");
+  view_cmd->add_option("target", view.target,
+                       "run directory or scenario file (default: the current directory)");
+  view_cmd->add_option("--port", view.port, "TCP port (default 8050; 0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  view_cmd->add_option("--host", view.host,
+                       "address to listen on (default 127.0.0.1; any other needs the URL's token)");
+
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
   CLI::App* demo = app.add_subcommand("demo", "run the built-in 2D Lennard-Jones liquid demo");
@@ -168,6 +179,7 @@ int main(int argc, char** argv) {
       return compare_command(compare);
     }
     if (*sweep_cmd) return sweep_command(sweep);
+    if (*view_cmd) return view_command(view);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;

@@ -619,6 +619,10 @@ std::vector<XyzFrame> read_extxyz(const std::string& path) {
   return ExtXyzParser(path, std::move(text).str()).parse();
 }
 
+std::vector<XyzFrame> read_extxyz_text(std::string text, const std::string& source_name) {
+  return ExtXyzParser(source_name, std::move(text)).parse();
+}
+
 bool is_chemical_symbol(std::string_view label) {
   if (label.empty() || label.size() > 2) return false;
   // Python's str.capitalize(), which ASE applies before looking the symbol up.

@@ -95,6 +95,12 @@ void write_extxyz(const std::string& path, const XyzFrame& frame);
 // that ends inside a frame, and a blank line followed by more content.
 [[nodiscard]] std::vector<XyzFrame> read_extxyz(const std::string& path);
 
+// The same from text already in memory (e.g. one frame cut out of a file that is still growing,
+// as the viewer reads it); `source_name` is used in error positions, lines counted from the
+// text's first line.
+[[nodiscard]] std::vector<XyzFrame> read_extxyz_text(std::string text,
+                                                     const std::string& source_name);
+
 // Whether ASE accepts `label` in a `species` column: one of ase.data.chemical_symbols ("X" and
 // the elements H to Og) after capitalising the first letter and lowering the others, as ASE does.
 [[nodiscard]] bool is_chemical_symbol(std::string_view label);

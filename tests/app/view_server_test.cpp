@@ -1,0 +1,468 @@
+// `macromd view`'s server (app/view/): the API answers what the run directory holds (checked
+// against the files read independently), refuses every way out of the run directory, survives
+// malformed requests and corrupt files, follows a run that is still being written, and the
+// editor validates, previews and saves only where it may. Requests are raw bytes over a socket,
+// so that malformed ones can be sent too.
+#include "macromd/app/view/view_server.hpp"
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "macromd/app/view/safe_path.hpp"
+#include "macromd/io/extxyz.hpp"
+#include "support/run_macromd.hpp"
+#include "support/temp_dir.hpp"
+
+namespace macromd {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::TempDir;
+
+struct Reply {
+  int status = 0;
+  std::string body;
+};
+
+// Sends `request` as it is and reads the answer until the server closes the connection.
+Reply raw_request(int port, const std::string& request) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  timeval timeout{5, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  Reply r;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    close(fd);
+    return r;
+  }
+  (void)!write(fd, request.data(), request.size());
+  std::string all;
+  char buf[65536];
+  for (ssize_t got; (got = read(fd, buf, sizeof buf)) > 0;) all.append(buf, got);
+  close(fd);
+  if (all.rfind("HTTP/1.1 ", 0) == 0) r.status = std::atoi(all.c_str() + 9);
+  const auto split = all.find("\r\n\r\n");
+  if (split != std::string::npos) r.body = all.substr(split + 4);
+  return r;
+}
+
+Reply get(int port, const std::string& target) {
+  return raw_request(port,
+                     "GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n");
+}
+
+Reply post(int port, const std::string& target, const std::string& body, bool marked = true) {
+  return raw_request(
+      port, "POST " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n" +
+                (marked ? "X-Macromd: 1\r\n" : "") +
+                "Content-Type: text/plain\r\nContent-Length: " + std::to_string(body.size()) +
+                "\r\nConnection: close\r\n\r\n" + body);
+}
+
+// A BinaryPacket: header and the raw bytes of each array.
+struct Packet {
+  json header;
+  std::map<std::string, std::string> arrays;
+  template <typename T>
+  std::vector<T> as(const std::string& name) const {
+    const std::string& bytes = arrays.at(name);
+    std::vector<T> out(bytes.size() / sizeof(T));
+    std::memcpy(out.data(), bytes.data(), bytes.size());
+    return out;
+  }
+};
+
+Packet parse_packet(const std::string& body) {
+  Packet p;
+  std::uint32_t length = 0;
+  std::memcpy(&length, body.data(), 4);
+  p.header = json::parse(body.substr(4, length));
+  const std::size_t start = (4 + length + 7) / 8 * 8;
+  const std::map<std::string, std::size_t> size = {{"f32", 4}, {"u32", 4}, {"u16", 2}};
+  for (const json& a : p.header["arrays"]) {
+    const std::size_t bytes = a["count"].get<std::size_t>() * size.at(a["type"]);
+    p.arrays[a["name"]] = body.substr(start + a["offset"].get<std::size_t>(), bytes);
+  }
+  return p;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class ViewServerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new fs::path(fs::temp_directory_path() / fmt::format("macromd_view_test_{}", getpid()));
+    fs::create_directories(*root_);
+    const testing::Result r =
+        testing::run_macromd(fmt::format("run {}/app/data/view/small-run.toml --out {} --quiet",
+                                         MACROMD_TEST_DATA "/..", (*root_ / "run").string()));
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(*root_, ec);
+    delete root_;
+  }
+  static fs::path run() { return *root_ / "run"; }
+
+  static std::unique_ptr<view::ViewServer> serve(const fs::path& target,
+                                                 bool require_token = false) {
+    view::ViewOptions o;
+    o.target = target.string();
+    o.port = 0;
+    o.require_token = require_token;
+    o.assets = *root_ / "no-assets";
+    auto server = std::make_unique<view::ViewServer>(o);
+    server->serve_in_background();
+    return server;
+  }
+
+  static fs::path* root_;
+};
+
+fs::path* ViewServerTest::root_ = nullptr;
+
+TEST_F(ViewServerTest, MetadataDescribesTheResolvedScenario) {
+  auto server = serve(run());
+  const Reply r = get(server->port(), "/api/meta");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const json j = json::parse(r.body);
+  EXPECT_EQ(j["mode"], "run");
+  const json& s = j["run"]["scenario"];
+  EXPECT_EQ(s["dimension"], 2);
+  EXPECT_EQ(s["box"]["hi"][0], 33.6);
+  ASSERT_EQ(s["species"].size(), 2u);
+  EXPECT_EQ(s["species"][1]["name"], "steel");
+  ASSERT_EQ(s["bodies"].size(), 2u);
+  EXPECT_EQ(s["bodies"][1]["role"], "tool");
+  ASSERT_EQ(s["walls"].size(), 1u);
+  EXPECT_EQ(s["walls"][0]["velocity"], -0.5);
+  EXPECT_EQ(j["run"]["manifest"]["name"], "view-small");
+  EXPECT_EQ(j["run"]["trajectory"]["format"], "extxyz");
+}
+
+TEST_F(ViewServerTest, FramesAreTheTrajectorysFramesAsTypedArrays) {
+  auto server = serve(run());
+  const std::vector<XyzFrame> file = read_extxyz((run() / "trajectory.extxyz").string());
+  const json index = json::parse(get(server->port(), "/api/frames").body);
+  ASSERT_EQ(index["frames"].size(), file.size());
+  ASSERT_EQ(file.size(), 7u);  // steps 0, 50, ..., 300
+  EXPECT_EQ(index["frames"][6]["step"], 300);
+  EXPECT_FALSE(index["live"]);
+
+  for (const std::size_t k : {std::size_t{0}, file.size() - 1}) {
+    const Reply r = get(server->port(), fmt::format("/api/frame/{}", k));
+    ASSERT_EQ(r.status, 200) << r.body;
+    const Packet p = parse_packet(r.body);
+    const XyzFrame& x = file[k];
+    ASSERT_EQ(p.header["n"], x.n);
+    EXPECT_EQ(p.header["step"], std::stoll(x.info.at("Step")));
+    const auto pos = p.as<float>("position");
+    const auto id = p.as<std::uint32_t>("id");
+    const auto species = p.as<std::uint16_t>("species");
+    const auto body = p.as<std::uint16_t>("body");
+    const auto pe = p.as<float>("column:potential_energy");
+    const auto vy = p.as<float>("column:velocity_y");
+    const XyzColumn& xpos = *x.find("pos");
+    for (std::size_t i = 0; i < x.n; i += 37) {
+      for (int d = 0; d < 3; ++d)
+        EXPECT_EQ(pos[3 * i + d], static_cast<float>(xpos.real[3 * i + d]));
+      EXPECT_EQ(id[i], x.find("id")->integer[i]);
+      EXPECT_EQ(species[i], x.find("type_name")->text[i] == "steel" ? 1 : 0);
+      EXPECT_EQ(body[i], x.find("group")->text[i] == "tool" ? 1 : 0);
+      EXPECT_EQ(pe[i], static_cast<float>(x.find("potential_energy")->real[i]));
+      EXPECT_EQ(vy[i], static_cast<float>(x.find("velo")->real[3 * i + 1]));
+    }
+  }
+}
+
+TEST_F(ViewServerTest, ThermoHasEveryColumnAndTheStageBoundaries) {
+  auto server = serve(run());
+  const json t = json::parse(get(server->port(), "/api/thermo").body);
+  const std::string csv = read_text(run() / "thermo.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  ASSERT_EQ(t["columns"].size(),
+            static_cast<std::size_t>(std::count(header.begin(), header.end(), ',') + 1));
+  EXPECT_EQ(t["columns"][1], "time");
+  EXPECT_EQ(t["values"][0].size(), 16u);  // steps 0, 20, ..., 300
+  EXPECT_EQ(t["values"][1][15], 1.5);
+  ASSERT_EQ(t["stages"].size(), 2u);
+  EXPECT_EQ(t["stages"][1]["step"], 100);
+  EXPECT_DOUBLE_EQ(t["stages"][1]["time"].get<double>(), 0.5);
+}
+
+TEST_F(ViewServerTest, FieldWindowsAreTheCsvWindows) {
+  auto server = serve(run());
+  const json f = json::parse(get(server->port(), "/api/fields").body);
+  ASSERT_TRUE(f["outputs"].contains("maps")) << f.dump();
+  const json& windows = f["outputs"]["maps"];
+  ASSERT_EQ(windows.size(), 6u);  // every 10 steps x 5 samples over 300 steps
+  const std::int64_t step = windows[5]["step"];
+  const Reply r = get(server->port(), fmt::format("/api/field/maps/{}", step));
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Packet p = parse_packet(r.body);
+  const int cells = p.header["cells"][0].get<int>() * p.header["cells"][1].get<int>();
+  EXPECT_EQ(p.as<float>("number_density").size(), static_cast<std::size_t>(cells));
+  EXPECT_EQ(get(server->port(), "/api/field/maps/7").status, 404);
+  EXPECT_EQ(get(server->port(), "/api/field/..%2f..%2fetc/300").status, 404);
+}
+
+TEST_F(ViewServerTest, RefusesEveryPathOutOfTheRunDirectory) {
+  TempDir outside;
+  std::ofstream(outside.file("secret.txt")) << "secret-content\n";
+  const fs::path run_copy = outside.path() / "run";
+  fs::copy(run(), run_copy, fs::copy_options::recursive);
+  fs::create_symlink(outside.file("secret.txt"), run_copy / "link-out.txt");
+  fs::create_symlink(outside.path(), run_copy / "dir-out");
+  fs::create_directories(outside.path() / "run2");
+  std::ofstream(outside.file("run2/x.txt")) << "secret-content\n";
+  auto server = serve(run_copy);
+  const int port = server->port();
+
+  EXPECT_EQ(get(port, "/files/thermo.csv").status, 200);
+  EXPECT_EQ(get(port, "/files/fields/maps.pvd").status, 200);
+  for (const char* target :
+       {"/files/../secret.txt",
+        "/files/..%2fsecret.txt",
+        "/files/%2e%2e/secret.txt",
+        "/files/%2E%2E%2Fsecret.txt",
+        "/files/%252e%252e%252fsecret.txt",
+        "/files/..%252fsecret.txt",
+        "/files//etc/passwd",
+        "/files/%2fetc%2fpasswd",
+        "/files/link-out.txt",
+        "/files/dir-out/secret.txt",
+        "/files/./thermo.csv",
+        "/files/fields/../../secret.txt",
+        "/files/..\\secret.txt",
+        "/files/%00thermo.csv",
+        "/files/../run2/x.txt",
+        "/files/../../../../../../etc/passwd",
+        "/../../../../etc/passwd",
+        "/assets/../../secret.txt",
+        "/assets/%2e%2e%2fsecret.txt",
+        "/files/" + std::string(outside.file("secret.txt")).substr(1) + "/../x"}) {
+    SCOPED_TRACE(target);
+    const Reply r = get(port, target);
+    EXPECT_TRUE(r.status == 403 || r.status == 404 || r.status == 400) << r.status;
+    EXPECT_EQ(r.body.find("secret-content"), std::string::npos);
+    EXPECT_EQ(r.body.find("root:"), std::string::npos);
+  }
+  EXPECT_EQ(get(port, "/files/link-out.txt").status, 403);
+  EXPECT_EQ(get(port, "/files/no-such-file").status, 404);
+}
+
+TEST_F(ViewServerTest, ResolveInsideDecidesByCanonicalPath) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "a");
+  std::ofstream(dir.file("a/f.txt")) << "x";
+  const fs::path root = fs::canonical(dir.path() / "a");
+  EXPECT_EQ(view::resolve_inside(root, "f.txt").verdict, view::PathVerdict::kInside);
+  EXPECT_EQ(view::resolve_inside(root, "g.txt").verdict, view::PathVerdict::kNotFound);
+  for (const char* bad :
+       {"", "/f.txt", "../a/f.txt", "./f.txt", "x//f.txt", "%2e%2e/f.txt", "a\\f.txt", "f.txt/.."})
+    EXPECT_EQ(view::resolve_inside(root, bad).verdict, view::PathVerdict::kForbidden) << bad;
+  fs::create_symlink(root / "f.txt", root / "in-link");
+  EXPECT_EQ(view::resolve_inside(root, "in-link").verdict, view::PathVerdict::kInside);
+}
+
+TEST_F(ViewServerTest, MalformedRequestsAreAnsweredAndTheServerGoesOn) {
+  auto server = serve(run());
+  const int port = server->port();
+  for (const std::string& request :
+       {std::string("garbage\r\n\r\n"), std::string("GET\r\n\r\n"),
+        std::string("GET /api/meta HTTP/9.9\r\n\r\n"), std::string("\x00\x01\x02\xff\r\n\r\n", 8),
+        "GET /" + std::string(20000, 'a') + " HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n",
+        std::string("GET /api/meta HTTP/1.1\r\nHost: 127.0.0.1\r\nX: ") + std::string(100000, 'b') +
+            "\r\n\r\n",
+        std::string("POST /api/validate HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Macromd: 1\r\n"
+                    "Content-Length: 999999999999\r\n\r\nabc"),
+        std::string("GET /api/meta HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: -5\r\n\r\n")})
+    (void)raw_request(port, request);
+  for (const char* target : {"/api/frame/abc", "/api/frame/-1", "/api/frame/99999999",
+                             "/api/frame/1e3", "/api/frame/99999999999999999999999",
+                             "/api/field/maps/abc", "/api/nothing", "/api/scenario"}) {
+    const Reply r = get(port, target);
+    EXPECT_GE(r.status, 400) << target;
+    EXPECT_LT(r.status, 500) << target;
+    EXPECT_NO_THROW((void)json::parse(r.body)) << target << ": " << r.body;
+  }
+  EXPECT_EQ(post(port, "/api/validate", "x", false).status, 403);  // no X-Macromd header
+  EXPECT_EQ(raw_request(port,
+                        "GET /api/meta HTTP/1.1\r\nHost: evil.example:80\r\n"
+                        "Connection: close\r\n\r\n")
+                .status,
+            403);
+  EXPECT_EQ(get(port, "/api/meta").status, 200);
+}
+
+TEST_F(ViewServerTest, CorruptAndTruncatedTrajectoriesGiveErrorsNotCrashes) {
+  TempDir dir;
+  const fs::path copy = dir.path() / "run";
+  fs::copy(run(), copy, fs::copy_options::recursive);
+  const fs::path traj = copy / "trajectory.extxyz";
+  std::string text = read_text(traj);
+  // Frame 2's first atom line gets a word where a number should be; the file is cut inside
+  // the last frame.
+  std::size_t at = 0;
+  for (int line = 0; line < 2 * 0 + 1; ++line) at = text.find('\n', at) + 1;
+  const std::size_t frame_len = text.size() / 7;
+  std::size_t frame2 = 0;
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t n = std::stoul(text.substr(frame2, text.find('\n', frame2) - frame2));
+    for (std::size_t l = 0; l < n + 2; ++l) frame2 = text.find('\n', frame2) + 1;
+  }
+  std::size_t atom = text.find('\n', text.find('\n', frame2) + 1) + 1;  // first atom line
+  const std::size_t word = text.find(' ', atom) + 1;                    // its second value
+  text.replace(word, text.find(' ', word) - word, "oops");
+  text.resize(text.size() - frame_len / 2);
+  std::ofstream(traj, std::ios::binary | std::ios::trunc) << text;
+  // thermo.csv cut in the middle of a row.
+  std::string thermo = read_text(copy / "thermo.csv");
+  thermo.resize(thermo.size() - 7);
+  std::ofstream(copy / "thermo.csv", std::ios::binary | std::ios::trunc) << thermo;
+  // A field window with a ragged row.
+  for (const auto& e : fs::directory_iterator(copy / "fields" / "maps"))
+    if (e.path().extension() == ".csv") {
+      std::ofstream(e.path(), std::ios::app) << "1,2,3\n";
+      break;
+    }
+
+  auto server = serve(copy);
+  const int port = server->port();
+  const json index = json::parse(get(port, "/api/frames").body);
+  EXPECT_EQ(index["frames"].size(), 6u);  // the cut last frame is not listed
+  EXPECT_EQ(get(port, "/api/frame/0").status, 200);
+  const Reply bad = get(port, "/api/frame/2");
+  EXPECT_EQ(bad.status, 422);
+  EXPECT_NE(json::parse(bad.body)["error"].get<std::string>().find("trajectory.extxyz (frame 2):"),
+            std::string::npos)
+      << bad.body;
+  EXPECT_EQ(get(port, "/api/frame/6").status, 404);
+  const json t = json::parse(get(port, "/api/thermo").body);
+  EXPECT_EQ(t["values"][0].size(), 15u);
+  const json fields = json::parse(get(port, "/api/fields").body);
+  const std::int64_t first = fields["outputs"]["maps"][0]["step"];
+  const Reply field = get(port, fmt::format("/api/field/maps/{}", first));
+  EXPECT_EQ(field.status, 422) << field.body;
+  EXPECT_EQ(get(port, "/api/meta").status, 200);
+}
+
+TEST_F(ViewServerTest, FollowsATrajectoryStillBeingWritten) {
+  TempDir dir;
+  const fs::path copy = dir.path() / "run";
+  fs::copy(run(), copy, fs::copy_options::recursive);
+  const std::string text = read_text(copy / "trajectory.extxyz");
+  fs::remove(copy / "trajectory.extxyz");
+  const fs::path part = copy / "trajectory.extxyz.part";
+  const std::size_t n = std::stoul(text.substr(0, text.find('\n')));
+  std::vector<std::size_t> ends;  // end offset of each frame
+  for (std::size_t at = 0; at < text.size();) {
+    for (std::size_t l = 0; l < n + 2; ++l) at = text.find('\n', at) + 1;
+    ends.push_back(at);
+  }
+  ASSERT_EQ(ends.size(), 7u);
+  auto server = serve(copy);
+  const int port = server->port();
+  for (std::size_t written : {ends[0] / 2, ends[0], ends[2] + 10, ends[6]}) {
+    std::ofstream(part, std::ios::binary | std::ios::trunc) << text.substr(0, written);
+    const json index = json::parse(get(port, "/api/frames").body);
+    const auto whole = static_cast<std::size_t>(
+        std::upper_bound(ends.begin(), ends.end(), written) - ends.begin());
+    EXPECT_EQ(index["frames"].size(), whole) << written;
+    EXPECT_EQ(index["file"], "trajectory.extxyz.part");
+  }
+  // The run finishes: the .part is renamed and the frames stay.
+  fs::rename(part, copy / "trajectory.extxyz");
+  const json index = json::parse(get(port, "/api/frames").body);
+  EXPECT_EQ(index["frames"].size(), 7u);
+  EXPECT_EQ(get(port, "/api/frame/6").status, 200);
+}
+
+TEST_F(ViewServerTest, AServerBeyondLoopbackNeedsItsToken) {
+  auto server = serve(run(), /*require_token=*/true);
+  ASSERT_EQ(server->token().size(), 32u);
+  EXPECT_NE(server->url().find("?token=" + server->token()), std::string::npos);
+  EXPECT_EQ(get(server->port(), "/api/meta").status, 403);
+  EXPECT_EQ(get(server->port(), "/api/meta?token=wrong").status, 403);
+  EXPECT_EQ(get(server->port(), "/?token=" + server->token()).status, 200);
+  EXPECT_EQ(get(server->port(), "/api/meta?token=" + server->token()).status, 200);
+  EXPECT_FALSE(view::is_loopback_host("0.0.0.0"));
+  EXPECT_TRUE(view::is_loopback_host("127.0.0.1"));
+}
+
+TEST_F(ViewServerTest, EditorValidatesLikeCheckAndSavesOnlyBesideTheOriginal) {
+  TempDir dir;
+  const fs::path folder = dir.path() / "scenarios";
+  fs::create_directories(folder);
+  const fs::path file = folder / "small.toml";
+  fs::copy_file(fs::path(MACROMD_TEST_DATA) / "data/view/small-run.toml", file);
+  std::ofstream(folder / "other.toml") << "# not the editor's\n";
+  const std::string text = read_text(file);
+  auto server = serve(file);
+  const int port = server->port();
+
+  const json opened = json::parse(get(port, "/api/scenario").body);
+  EXPECT_EQ(opened["text"], text);
+  EXPECT_EQ(json::parse(post(port, "/api/validate", text).body)["ok"], true);
+
+  // An unknown key on line 9: the same message as macromd check, at its line and column.
+  std::string broken = text;
+  const std::size_t line9 = [&] {
+    std::size_t at = 0;
+    for (int l = 1; l < 9; ++l) at = broken.find('\n', at) + 1;
+    return at;
+  }();
+  broken.insert(line9, "timestpe = 0.01\n");
+  const json v = json::parse(post(port, "/api/validate", broken).body);
+  ASSERT_EQ(v["ok"], false);
+  EXPECT_EQ(v["errors"][0]["line"], 9);
+  EXPECT_EQ(v["errors"][0]["column"], 1);
+  std::ofstream(dir.file("broken.toml")) << broken;
+  const testing::Result check = testing::run_macromd("check " + dir.file("broken.toml"));
+  EXPECT_EQ(check.status, 2);
+  EXPECT_NE(check.output.find(v["errors"][0]["message"].get<std::string>()), std::string::npos)
+      << check.output;
+
+  const Reply preview = post(port, "/api/preview", text);
+  ASSERT_EQ(preview.status, 200);
+  const Packet p = parse_packet(preview.body);
+  std::size_t total = 0;
+  for (const json& b : p.header["bodies"]) total += b["particles"].get<std::size_t>();
+  EXPECT_EQ(p.header["n"], total);
+  const testing::Result init =
+      testing::run_macromd("init " + file.string() + " --out " + dir.file("init.extxyz"));
+  EXPECT_NE(init.output.find(fmt::format("wrote {} particles", total)), std::string::npos)
+      << init.output;
+
+  for (const char* name : {"../escape.toml", "%2e%2e%2fescape.toml", "/tmp/escape.toml",
+                           "other.toml", "sub/x.toml", "x.txt", ".hidden.toml"})
+    EXPECT_EQ(post(port, std::string("/api/save?name=") + name, "x").status, 422) << name;
+  EXPECT_FALSE(fs::exists(dir.path() / "escape.toml"));
+  EXPECT_EQ(read_text(folder / "other.toml"), "# not the editor's\n");
+  EXPECT_EQ(post(port, "/api/save?name=small-edited.toml", broken).status, 200);
+  EXPECT_EQ(read_text(folder / "small-edited.toml"), broken);
+  EXPECT_EQ(post(port, "/api/save?name=small.toml", text + "# edited\n").status, 200);
+  EXPECT_EQ(read_text(file), text + "# edited\n");
+}
+
+}  // namespace
+}  // namespace macromd
