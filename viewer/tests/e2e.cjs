@@ -214,7 +214,8 @@ async function main() {
   check('error marked in the editor', await page3.evaluate(() => document.querySelectorAll('.cm-lintRange-error, .cm-lint-marker-error').length > 0));
   await page3.screenshot({ path: path.join(out, '08-editor-error.png') });
   // Undo the typing; the preview then shows the built configuration.
-  await page3.keyboard.press('Control+z');
+  const original = fs.readFileSync(scenario, 'utf8');
+  await page3.evaluate(text => { const v = window.__macromd.editor; v.dispatch({ changes: { from: 0, to: v.state.doc.length, insert: text } }); }, original);
   await page3.waitForFunction(() => document.getElementById('editor-status').textContent.startsWith('ok'), null, { timeout: 5000 }).catch(() => {});
   await page3.click('#preview-btn');
   await page3.waitForSelector('#preview-total');
