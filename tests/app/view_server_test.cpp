@@ -35,13 +35,13 @@ struct Reply {
 };
 
 // Sends `request` as it is and reads the answer until the server closes the connection.
-Reply raw_request(int port, const std::string& request) {
+Reply raw_request(int port, const std::string& request, int timeout_ms = 5000) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<std::uint16_t>(port));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  timeval timeout{5, 0};
+  timeval timeout{timeout_ms / 1000, (timeout_ms % 1000) * 1000};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
   Reply r;
   if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
@@ -239,27 +239,27 @@ TEST_F(ViewServerTest, RefusesEveryPathOutOfTheRunDirectory) {
 
   EXPECT_EQ(get(port, "/files/thermo.csv").status, 200);
   EXPECT_EQ(get(port, "/files/fields/maps.pvd").status, 200);
-  for (const char* target :
-       {"/files/../secret.txt",
-        "/files/..%2fsecret.txt",
-        "/files/%2e%2e/secret.txt",
-        "/files/%2E%2E%2Fsecret.txt",
-        "/files/%252e%252e%252fsecret.txt",
-        "/files/..%252fsecret.txt",
-        "/files//etc/passwd",
-        "/files/%2fetc%2fpasswd",
-        "/files/link-out.txt",
-        "/files/dir-out/secret.txt",
-        "/files/./thermo.csv",
-        "/files/fields/../../secret.txt",
-        "/files/..\\secret.txt",
-        "/files/%00thermo.csv",
-        "/files/../run2/x.txt",
-        "/files/../../../../../../etc/passwd",
-        "/../../../../etc/passwd",
-        "/assets/../../secret.txt",
-        "/assets/%2e%2e%2fsecret.txt",
-        "/files/" + std::string(outside.file("secret.txt")).substr(1) + "/../x"}) {
+  for (const std::string& target : std::vector<std::string>{
+           "/files/../secret.txt",
+           "/files/..%2fsecret.txt",
+           "/files/%2e%2e/secret.txt",
+           "/files/%2E%2E%2Fsecret.txt",
+           "/files/%252e%252e%252fsecret.txt",
+           "/files/..%252fsecret.txt",
+           "/files//etc/passwd",
+           "/files/%2fetc%2fpasswd",
+           "/files/link-out.txt",
+           "/files/dir-out/secret.txt",
+           "/files/./thermo.csv",
+           "/files/fields/../../secret.txt",
+           "/files/..\\secret.txt",
+           "/files/%00thermo.csv",
+           "/files/../run2/x.txt",
+           "/files/../../../../../../etc/passwd",
+           "/../../../../etc/passwd",
+           "/assets/../../secret.txt",
+           "/assets/%2e%2e%2fsecret.txt",
+           "/files/" + std::string(outside.file("secret.txt")).substr(1) + "/../x"}) {
     SCOPED_TRACE(target);
     const Reply r = get(port, target);
     EXPECT_TRUE(r.status == 403 || r.status == 404 || r.status == 400) << r.status;
@@ -296,7 +296,7 @@ TEST_F(ViewServerTest, MalformedRequestsAreAnsweredAndTheServerGoesOn) {
         std::string("POST /api/validate HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Macromd: 1\r\n"
                     "Content-Length: 999999999999\r\n\r\nabc"),
         std::string("GET /api/meta HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: -5\r\n\r\n")})
-    (void)raw_request(port, request);
+    (void)raw_request(port, request, /*timeout_ms=*/300);  // some wait for more bytes
   for (const char* target : {"/api/frame/abc", "/api/frame/-1", "/api/frame/99999999",
                              "/api/frame/1e3", "/api/frame/99999999999999999999999",
                              "/api/field/maps/abc", "/api/nothing", "/api/scenario"}) {
@@ -320,19 +320,17 @@ TEST_F(ViewServerTest, CorruptAndTruncatedTrajectoriesGiveErrorsNotCrashes) {
   fs::copy(run(), copy, fs::copy_options::recursive);
   const fs::path traj = copy / "trajectory.extxyz";
   std::string text = read_text(traj);
-  // Frame 2's first atom line gets a word where a number should be; the file is cut inside
-  // the last frame.
-  std::size_t at = 0;
-  for (int line = 0; line < 2 * 0 + 1; ++line) at = text.find('\n', at) + 1;
+  // Frame 2's first atom line gets a word where its x coordinate should be; the file is cut
+  // inside the last frame.
   const std::size_t frame_len = text.size() / 7;
   std::size_t frame2 = 0;
   for (int k = 0; k < 2; ++k) {
     const std::size_t n = std::stoul(text.substr(frame2, text.find('\n', frame2) - frame2));
     for (std::size_t l = 0; l < n + 2; ++l) frame2 = text.find('\n', frame2) + 1;
   }
-  std::size_t atom = text.find('\n', text.find('\n', frame2) + 1) + 1;  // first atom line
-  const std::size_t word = text.find(' ', atom) + 1;                    // its second value
-  text.replace(word, text.find(' ', word) - word, "oops");
+  const std::size_t atom = text.find('\n', text.find('\n', frame2) + 1) + 1;  // first atom line
+  const std::size_t x = text.find(' ', text.find(' ', atom) + 1) + 1;  // species, type_name, x
+  text.replace(x, text.find(' ', x) - x, "oops");
   text.resize(text.size() - frame_len / 2);
   std::ofstream(traj, std::ios::binary | std::ios::trunc) << text;
   // thermo.csv cut in the middle of a row.
@@ -341,10 +339,7 @@ TEST_F(ViewServerTest, CorruptAndTruncatedTrajectoriesGiveErrorsNotCrashes) {
   std::ofstream(copy / "thermo.csv", std::ios::binary | std::ios::trunc) << thermo;
   // A field window with a ragged row.
   for (const auto& e : fs::directory_iterator(copy / "fields" / "maps"))
-    if (e.path().extension() == ".csv") {
-      std::ofstream(e.path(), std::ios::app) << "1,2,3\n";
-      break;
-    }
+    if (e.path().extension() == ".csv") std::ofstream(e.path(), std::ios::app) << "1,2,3\n";
 
   auto server = serve(copy);
   const int port = server->port();
@@ -362,7 +357,7 @@ TEST_F(ViewServerTest, CorruptAndTruncatedTrajectoriesGiveErrorsNotCrashes) {
   const json fields = json::parse(get(port, "/api/fields").body);
   const std::int64_t first = fields["outputs"]["maps"][0]["step"];
   const Reply field = get(port, fmt::format("/api/field/maps/{}", first));
-  EXPECT_EQ(field.status, 422) << field.body;
+  EXPECT_EQ(field.status, 422) << field.body.substr(0, 300);
   EXPECT_EQ(get(port, "/api/meta").status, 200);
 }
 

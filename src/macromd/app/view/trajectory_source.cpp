@@ -46,16 +46,18 @@ std::uint16_t checked_index(double k, std::size_t count, const std::string& file
 }
 
 // Adds a column of `width` components per particle: one column when width is 1, else one per
-// component (name_x, name_y, name_z, then name_3 ...) and the magnitude |name|.
+// component (name_x, name_y, name_z, then name_3 ...) and the magnitude |name|. A 2D run's
+// 3-vectors (extended XYZ pads them with z = 0) keep only x and y.
 void add_components(ViewFrame& f, const std::string& name, int width,
-                    const std::vector<double>& values) {
+                    const std::vector<double>& values, int dimension = 3) {
   static const char* kAxis[] = {"x", "y", "z"};
   if (width == 1) {
     f.columns.push_back({name, std::vector<float>(values.begin(), values.end())});
     return;
   }
   std::vector<float> magnitude(f.n, 0.0f);
-  for (int c = 0; c < width; ++c) {
+  const int shown = width == 3 ? std::min(3, dimension) : width;
+  for (int c = 0; c < shown; ++c) {
     ViewColumn col{c < 3 ? fmt::format("{}_{}", name, kAxis[c]) : fmt::format("{}_{}", name, c),
                    std::vector<float>(f.n)};
     for (std::size_t i = 0; i < f.n; ++i) {
@@ -93,7 +95,8 @@ ViewFrame from_xyz(const XyzFrame& x, const Scenario& scenario, const std::strin
     if (c.name == "id" && c.type == 'I') {
       f.id.assign(c.integer.begin(), c.integer.end());
     } else if (c.type == 'R' && c.name != "pos") {
-      add_components(f, c.name == "velo" ? "velocity" : c.name, c.width, c.real);
+      add_components(f, c.name == "velo" ? "velocity" : c.name, c.width, c.real,
+                     scenario.simulation.dimension);
     } else if ((c.type == 'I' || c.type == 'L') && c.width == 1) {
       add_components(f, c.name, 1, std::vector<double>(c.integer.begin(), c.integer.end()));
     }
@@ -159,7 +162,7 @@ ViewFrame from_vtu(const VtuFrame& v, const Scenario& scenario, const std::strin
     } else if (a.components == 1 && a.name == "id") {
       f.id.assign(a.values.begin(), a.values.end());
     } else {
-      add_components(f, a.name, a.components, a.values);
+      add_components(f, a.name, a.components, a.values, scenario.simulation.dimension);
     }
   }
   return f;
