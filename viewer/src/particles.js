@@ -88,13 +88,21 @@ export class ParticleView {
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    const changed = this.canvas.width !== w || this.canvas.height !== h;
     for (const c of [this.canvas, this.overlay])
       if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
     this.dpr = dpr;
+    // Until the user moves the camera, the view keeps the box fitted to the canvas.
+    if (changed && this.scene && !this.userMoved) this.fit();
   }
 
   resetView() {
+    this.userMoved = false;
     this.resize();
+    this.fit();
+  }
+
+  fit() {
     const lo = this.scene.box.lo, hi = this.scene.box.hi;
     const c = [0, 0, 0], len = [1, 1, 1];
     for (let d = 0; d < this.dimension; ++d) { c[d] = 0.5 * (lo[d] + hi[d]); len[d] = hi[d] - lo[d]; }
@@ -336,6 +344,7 @@ export class ParticleView {
   }
 
   zoom(factor, cssX, cssY) {
+    this.userMoved = true;
     // Keep the world point under the cursor in place (in the view plane).
     const x = cssX * this.dpr - this.canvas.width / 2, y = this.canvas.height / 2 - cssY * this.dpr;
     const R = this.rotation(), s = this.camera.scale, k = (1 - 1 / factor) / s;
@@ -343,11 +352,13 @@ export class ParticleView {
     this.camera.scale *= factor;
   }
   pan(dxCss, dyCss) {
+    this.userMoved = true;
     const R = this.rotation(), s = this.camera.scale / this.dpr;
     for (let d = 0; d < 3; ++d) this.camera.center[d] -= (dxCss * R[0][d] - dyCss * R[1][d]) / s;
   }
   rotate(dxCss, dyCss) {
     if (this.dimension !== 3) return;
+    this.userMoved = true;
     this.camera.yaw += dxCss * 0.01;
     this.camera.pitch = Math.max(-1.55, Math.min(1.55, this.camera.pitch + dyCss * 0.01));
   }

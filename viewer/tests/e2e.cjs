@@ -20,9 +20,11 @@ fs.mkdirSync(out, { recursive: true });
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'macromd-e2e-'));
 
 let passed = 0, failed = 0;
+const started = Date.now();
 const servers = [];
 function check(name, ok, detail) {
-  if (ok) { ++passed; console.log(`ok   ${name}`); } else { ++failed; console.log(`FAIL ${name}${detail ? ': ' + detail : ''}`); }
+  const t = ((Date.now() - started) / 1000).toFixed(1);
+  if (ok) { ++passed; console.log(`ok   ${name} (${t} s)`); } else { ++failed; console.log(`FAIL ${name}${detail ? ': ' + detail : ''}`); }
 }
 
 // Starts `macromd view TARGET --port 0` and resolves with its URL.
