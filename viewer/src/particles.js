@@ -63,7 +63,7 @@ export class ParticleView {
           },
           count: this.regl.prop('count'),
           primitive: 'points',
-          depth: { enable: true },
+          depth: { enable: this.regl.prop('depth') },
         });
         const range = this.regl._gl.getParameter(this.regl._gl.ALIASED_POINT_SIZE_RANGE);
         this.maxPointSize = range ? range[1] : 64;
@@ -214,7 +214,7 @@ export class ParticleView {
     const axis = [0, 0, 0];
     axis[this.slab.axis] = 1;
     this.draw({
-      mvp: this.mvp(), pointSize: this.pointSize(), count: this.frame.n,
+      mvp: this.mvp(), pointSize: this.pointSize(), count: this.frame.n, depth: this.dimension === 3,
       slabAxis: axis, slab: this.slabBounds(), useSlab: this.slabActive() ? 1 : 0,
     });
   }
