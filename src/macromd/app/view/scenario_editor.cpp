@@ -11,9 +11,9 @@
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/app/view/binary_packet.hpp"
 #include "macromd/core/error.hpp"
-#include "macromd/engine/build_model.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/scenario/parse.hpp"
+#include "macromd/setup/build_model.hpp"
 
 extern char** environ;
 
