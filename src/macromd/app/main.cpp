@@ -10,6 +10,7 @@
 #include "macromd/app/compare_command.hpp"
 #include "macromd/app/keys_command.hpp"
 #include "macromd/app/sweep_command.hpp"
+#include "macromd/app/view/view_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/lennard_jones.hpp"
@@ -169,6 +170,15 @@ int main(int argc, char** argv) {
       "keys", "list the scenario keys: type, range, default, meaning (docs/scenario.md)");
   keys_cmd->add_option("prefix", keys_prefix,
                        "only keys whose path starts with this (output.image)");
+  ViewCommandOptions view;
+  CLI::App* view_cmd = app.add_subcommand(
+      "view", "browse a run (particles, fields, thermo) or edit a scenario in the browser");
+  view_cmd->add_option("target", view.target,
+                       "run directory or scenario file (default: the current directory)");
+  view_cmd->add_option("--port", view.port, "TCP port (default 8050; 0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  view_cmd->add_option("--host", view.host,
+                       "address to listen on (default 127.0.0.1; any other needs the URL's token)");
 
   int cells = 50;
   std::int64_t steps = 1000, interval = 100;
@@ -193,6 +203,7 @@ int main(int argc, char** argv) {
     }
     if (*sweep_cmd) return sweep_command(sweep);
     if (*from_lammps_cmd) return from_lammps_command(from_lammps);
+    if (*view_cmd) return view_command(view);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
