@@ -42,8 +42,8 @@
 #include "macromd/core/species.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/engine/simulation.hpp"
-#include "macromd/force/lennard_jones.hpp"
-#include "macromd/force/pair_force.hpp"
+#include "macromd/force/make_pair_force.hpp"
+#include "macromd/force/potentials.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/scene/lattice.hpp"
@@ -125,7 +125,7 @@ System<D> lattice_system(const Lattice<D>& lattice, int cells,
 template <int D>
 Trajectory run_macromd(System<D> system, const EngineSettings& settings, std::int64_t steps) {
   ForceField<D> forces;
-  forces.add(std::make_unique<PairForce<D, LennardJones>>(system.pairs));
+  forces.add(make_pair_force<D>(system.pairs));
   Simulation<D> sim(std::move(system), std::move(forces), settings);
   auto log = std::make_unique<ThermoLog<D>>(1, "", nullptr);
   const ThermoLog<D>* thermo = log.get();
@@ -192,17 +192,32 @@ std::string lammps_input(const System<D>& system, const EngineSettings& settings
     if (b == Boundary::kReflecting) walls += fmt::format(" {0}lo EDGE {0}hi EDGE", kAxisName[d]);
   }
   const PairTable& pairs = system.pairs;
+  // Each pair in its LAMMPS style (force/potentials.hpp): lj/cut alone, or a hybrid of
+  // lj/cut, mie/cut, morse and zero.
   std::string coeffs;
+  std::vector<std::string> styles;
   for (int a = 0; a < pairs.size(); ++a)
-    for (int b = a; b < pairs.size(); ++b)
-      coeffs += fmt::format("pair_coeff {} {} {:.17g} {:.17g} {:.17g}\n", a + 1, b + 1,
-                            pairs(a, b).epsilon, pairs(a, b).sigma, pairs(a, b).cutoff);
+    for (int b = a; b < pairs.size(); ++b) {
+      const std::string style = lammps_style(pairs(a, b));
+      if (std::find(styles.begin(), styles.end(), style) == styles.end()) styles.push_back(style);
+      std::string coeff = lammps_pair_coeff(pairs(a, b));
+      if (styles.size() == 1 && style == "lj/cut") coeff = coeff.substr(style.size() + 1);
+      coeffs += fmt::format("pair_coeff {} {} {}\n", a + 1, b + 1, coeff);
+    }
+  std::string style = fmt::format("lj/cut {:.17g}", pairs.max_cutoff());
+  if (styles.size() > 1 || styles[0] != "lj/cut") {
+    style = "hybrid";
+    for (const std::string& s : styles) style += fmt::format(" {} {:.17g}", s, pairs.max_cutoff());
+    coeffs.clear();
+    for (int a = 0; a < pairs.size(); ++a)
+      for (int b = a; b < pairs.size(); ++b)
+        coeffs += fmt::format("pair_coeff {} {} {}\n", a + 1, b + 1, lammps_pair_coeff(pairs(a, b)));
+  }
 
   std::string in;
   in += fmt::format("units lj\ndimension {}\nboundary{}\natom_style atomic\n", D, boundary);
   in += "read_data system.data\n";
-  in += fmt::format("pair_style lj/cut {:.17g}\n{}pair_modify shift yes\n", pairs.max_cutoff(),
-                    coeffs);
+  in += fmt::format("pair_style {}\n{}pair_modify shift yes\n", style, coeffs);
   // Rebuild whenever any atom has moved skin/2, as macromd does (only summation order depends
   // on when lists are rebuilt, never which pairs interact).
   in +=
@@ -499,6 +514,36 @@ TEST(LammpsCrossCheck, TwoSpeciesMixtureMatches) {
   ASSERT_GT(n_b, p.n_local() / 4);
   ASSERT_LT(n_b, p.n_local() / 2);
   assign_temperature(system, 1.0, 4242);
+  expect_same_run(system, settings(), PressureFrom::kThermoPress);
+}
+
+TEST(LammpsCrossCheck, EveryPotentialInOneMixtureMatches) {
+  // Three species whose six pairs use every potential: LAMMPS `pair_style hybrid` with lj/cut,
+  // mie/cut, morse and zero (wca is lj/cut cut at 2^(1/6) sigma), all `pair_modify shift yes`.
+  PairTable pairs(
+      {Species{"a", 1.0, 1.0, 1.0}, Species{"b", 2.0, 0.8, 1.1}, Species{"c", 1.5, 1.0, 0.95}},
+      2.5);
+  using Given = std::vector<std::pair<std::string, double>>;
+  const auto set = [&](int a, int b, std::string_view potential, const Given& given) {
+    pairs.set(a, b, resolve_pair(potential, given, pairs(a, b), 2.5, false));
+  };
+  set(0, 0, "lj", {{"cutoff", 2.5}});
+  set(1, 1, "mie", {{"n", 10.0}, {"m", 5.0}, {"cutoff", 2.6}});
+  set(0, 1, "morse", {{"d0", 0.9}, {"alpha", 3.0}, {"r0", 1.15}, {"cutoff", 2.4}});
+  set(0, 2, "wca", {{"epsilon", 1.0}, {"sigma", 1.0}});
+  set(1, 2, "none", {});
+  set(2, 2, "mie", {{"epsilon", 0.6}, {"n", 14.0}, {"m", 7.0}});
+  const auto lattice = Lattice<2>::with_density(LatticeKind::kHex, 0.7);
+  System<2> system = lattice_system<2>(lattice, 26, {Boundary::kPeriodic, Boundary::kPeriodic}, 0.0,
+                                       std::move(pairs));
+  auto& p = system.particles;
+  std::array<std::size_t, 3> counts{};
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    p.species[i] = static_cast<int>(mix(static_cast<std::uint64_t>(p.id[i])) % 3);
+    ++counts[p.species[i]];
+  }
+  for (const std::size_t c : counts) ASSERT_GT(c, p.n_local() / 4);
+  assign_temperature(system, 1.0, 31337);
   expect_same_run(system, settings(), PressureFrom::kThermoPress);
 }
 

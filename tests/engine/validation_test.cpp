@@ -54,7 +54,7 @@ TEST(Validation, RefusesNonPositiveMassSigmaEpsilonAndCutoff) {
     table.set(0, 1, PairParams{1.0, 1.0, -3.0});
     FAIL() << "a negative cutoff was accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "pair 'a'-'b': cutoff must be a positive number, got -3");
+    EXPECT_EQ(std::string(e.what()), "pair 'a'-'b': cutoff must be a number >= 0, got -3");
   }
 }
 

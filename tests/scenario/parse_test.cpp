@@ -78,14 +78,15 @@ TEST(ParseScenario, CompleteScenarioHasEveryValueAsWritten) {
   ASSERT_EQ(s.pairs.size(), 2u);
   EXPECT_EQ(s.pairs[0].a, "metal");
   EXPECT_EQ(s.pairs[0].b, "tool");
-  EXPECT_EQ(s.pairs[0].epsilon, 2.0);
-  EXPECT_EQ(s.pairs[0].sigma, 1.05);
-  EXPECT_EQ(s.pairs[0].cutoff, 3.0);
+  EXPECT_EQ(s.pairs[0].potential, "lj");
+  EXPECT_EQ(s.pairs[0].value("epsilon"), 2.0);
+  EXPECT_EQ(s.pairs[0].value("sigma"), 1.05);
+  EXPECT_EQ(s.pairs[0].value("cutoff"), 3.0);
   EXPECT_EQ(s.pairs[1].a, "tool");
   EXPECT_EQ(s.pairs[1].b, "tool");
-  EXPECT_FALSE(s.pairs[1].epsilon.has_value());
-  EXPECT_FALSE(s.pairs[1].sigma.has_value());
-  EXPECT_EQ(s.pairs[1].cutoff, 1.2);
+  EXPECT_FALSE(s.pairs[1].value("epsilon").has_value());
+  EXPECT_FALSE(s.pairs[1].value("sigma").has_value());
+  EXPECT_EQ(s.pairs[1].value("cutoff"), 1.2);
 
   ASSERT_EQ(s.bodies.size(), 4u);
   const BodySection& slab = s.bodies[0];
@@ -209,6 +210,39 @@ TEST(ParseScenario, CompleteScenarioHasEveryValueAsWritten) {
   EXPECT_EQ(s.output.profiles[0].options.at("bins"), "25");
   ASSERT_EQ(s.output.probes.size(), 1u);
   EXPECT_EQ(s.output.probes[0].options.at("name"), "'probe'");
+}
+
+TEST(ParseScenario, PairsChooseTheirPotentialAndReadBackResolved) {
+  const std::string text = with_basics(
+      "[[species]]\nname = \"b\"\n[[species]]\nname = \"c\"\n"
+      "[[pair]]\nspecies = [\"metal\", \"b\"]\npotential = \"morse\"\n"
+      "d0 = 0.9\nalpha = 3.0\nr0 = 1.15\ncutoff = 2.4\n"
+      "[[pair]]\nspecies = [\"b\", \"b\"]\npotential = \"mie\"\nn = 10\nm = 5\n"
+      "[[pair]]\nspecies = [\"b\", \"c\"]\npotential = \"none\"\n"
+      "[[pair]]\nspecies = [\"c\", \"c\"]\npotential = \"wca\"\nepsilon = 0.5\n"
+      "[[pair]]\nspecies = [\"metal\", \"metal\"]\ncutoff = 0.9\nallow_short_cutoff = true\n"
+      "[[body]]\nspecies = \"metal\"\nshape = { type = \"rectangle\", lo = [0, 0], hi = [5, 5] "
+      "}\nlattice = { spacing = 1.0 }\n");
+  const Scenario s = parse_scenario(text, "s.toml", kData);
+  ASSERT_EQ(s.pairs.size(), 5u);
+  EXPECT_EQ(s.pairs[0].potential, "morse");
+  EXPECT_EQ(s.pairs[0].parameters,
+            (std::vector<std::pair<std::string, double>>{
+                {"d0", 0.9}, {"alpha", 3.0}, {"r0", 1.15}, {"cutoff", 2.4}}));
+  EXPECT_EQ(s.pairs[1].potential, "mie");
+  EXPECT_EQ(s.pairs[1].value("n"), 10.0);
+  EXPECT_FALSE(s.pairs[1].value("cutoff").has_value());  // defaults to 2.5 sigma
+  EXPECT_EQ(s.pairs[2].potential, "none");
+  EXPECT_TRUE(s.pairs[2].parameters.empty());
+  EXPECT_EQ(s.pairs[3].potential, "wca");
+  EXPECT_TRUE(s.pairs[4].allow_short_cutoff);
+  const Scenario again = parse_scenario(to_resolved_toml(s), "resolved.toml", kData);
+  ASSERT_EQ(again.pairs.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(again.pairs[i].potential, s.pairs[i].potential);
+    EXPECT_EQ(again.pairs[i].parameters, s.pairs[i].parameters);
+    EXPECT_EQ(again.pairs[i].allow_short_cutoff, s.pairs[i].allow_short_cutoff);
+  }
 }
 
 TEST(ParseScenario, OmittedKeysTakeTheirDefaults) {

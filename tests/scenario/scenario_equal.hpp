@@ -70,9 +70,9 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   for (std::size_t i = 0; i < a.pairs.size(); ++i) {
     EXPECT_EQ(a.pairs[i].a, b.pairs[i].a);
     EXPECT_EQ(a.pairs[i].b, b.pairs[i].b);
-    EXPECT_EQ(a.pairs[i].epsilon, b.pairs[i].epsilon);
-    EXPECT_EQ(a.pairs[i].sigma, b.pairs[i].sigma);
-    EXPECT_EQ(a.pairs[i].cutoff, b.pairs[i].cutoff);
+    EXPECT_EQ(a.pairs[i].potential, b.pairs[i].potential);
+    EXPECT_EQ(a.pairs[i].parameters, b.pairs[i].parameters);
+    EXPECT_EQ(a.pairs[i].allow_short_cutoff, b.pairs[i].allow_short_cutoff);
   }
 
   ASSERT_EQ(a.bodies.size(), b.bodies.size());

@@ -42,7 +42,7 @@ double smallest_sigma(const Scenario& s) {
   double sigma = s.species.front().sigma;
   for (const auto& sp : s.species) sigma = std::min(sigma, sp.sigma);
   for (const auto& p : s.pairs)
-    if (p.sigma) sigma = std::min(sigma, *p.sigma);
+    if (const auto s = p.value("sigma")) sigma = std::min(sigma, *s);
   return sigma;
 }
 

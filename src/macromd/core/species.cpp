@@ -46,7 +46,8 @@ void PairTable::set(int a, int b, const PairParams& p) {
   const std::string owner = fmt::format("pair '{}'-'{}'", species_[a].name, species_[b].name);
   require_positive(p.epsilon, "epsilon", owner);
   require_positive(p.sigma, "sigma", owner);
-  require_positive(p.cutoff, "cutoff", owner);
+  if (!(p.cutoff >= 0.0) || !std::isfinite(p.cutoff))
+    throw InputError(fmt::format("{}: cutoff must be a number >= 0, got {}", owner, p.cutoff));
   pairs_[static_cast<std::size_t>(a) * n + b] = p;
   pairs_[static_cast<std::size_t>(b) * n + a] = p;
 }

@@ -5,6 +5,8 @@
 //   sigma_ab = (sigma_a + sigma_b) / 2,   epsilon_ab = sqrt(epsilon_a epsilon_b),
 // and every pair can be overridden. The cutoff of a mixed pair is cutoff_factor * sigma_ab.
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace macromd {
@@ -16,10 +18,24 @@ struct Species {
   double sigma = 1.0;    // default size for mixing
 };
 
+// One species pair's interaction: which pair potential (a name of force/potentials.hpp) and its
+// resolved parameters. epsilon and sigma are the pair's energy and size for every potential
+// (the mixed values unless the potential sets them): contacts, start distances and pictures
+// use them. `coefficients` holds the potential's other parameters by name (mie: n, m; morse:
+// d0, alpha, r0).
 struct PairParams {
   double epsilon = 1.0;
   double sigma = 1.0;
-  double cutoff = 2.5;  // absolute, in reduced length units
+  double cutoff = 2.5;  // absolute, in reduced length units; 0 for "none"
+  std::string potential = "lj";
+  std::vector<std::pair<std::string, double>> coefficients;
+
+  // The coefficient called `name` (0 when absent: the potential's schema makes sure it is not).
+  [[nodiscard]] double coefficient(std::string_view name) const {
+    for (const auto& [key, value] : coefficients)
+      if (key == name) return value;
+    return 0.0;
+  }
 };
 
 class PairTable {
@@ -29,7 +45,8 @@ class PairTable {
   // mass, epsilon or sigma that is not positive, or a non-positive cutoff factor.
   explicit PairTable(std::vector<Species> species, double cutoff_factor = 2.5);
 
-  // Overrides one pair (both orders); throws InputError on non-positive values.
+  // Overrides one pair (both orders); throws InputError on a non-positive epsilon or sigma, or
+  // a negative cutoff.
   void set(int a, int b, const PairParams& p);
 
   [[nodiscard]] const PairParams& operator()(int a, int b) const {

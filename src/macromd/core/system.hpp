@@ -26,6 +26,9 @@ struct System {
   std::int64_t step = 0;  // positions are at this whole step
   double time = 0.0;      // step * dt summed over stages
   std::int64_t lost = 0;  // particles removed through open faces so far
+  // Bumped whenever the pairs that bonds exclude from the pair loop change (a bond with
+  // exclude_lj breaks): the neighbour list rebuilds its rows at the next update.
+  std::int64_t exclusion_changes = 0;
 
   // Bonds that have broken so far (they stay in `bonds`, marked, and exert nothing).
   [[nodiscard]] std::size_t broken_bonds() const {

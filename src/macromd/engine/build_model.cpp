@@ -12,8 +12,8 @@
 #include "macromd/force/bond_force.hpp"
 #include "macromd/force/drag.hpp"
 #include "macromd/force/gravity.hpp"
-#include "macromd/force/lennard_jones.hpp"
-#include "macromd/force/pair_force.hpp"
+#include "macromd/force/make_pair_force.hpp"
+#include "macromd/force/potentials.hpp"
 #include "macromd/force/wall_force.hpp"
 #include "macromd/integrate/explosion.hpp"
 #include "macromd/io/extxyz.hpp"
@@ -55,17 +55,15 @@ PairTable make_pairs(const Scenario& scenario) {
   PairTable table(species, scenario.simulation.cutoff);
   for (const PairSection& p : scenario.pairs) {
     const int a = table.find(p.a), b = table.find(p.b);
-    PairParams params = table(a, b);
-    const bool sigma_changed = p.sigma.has_value();
-    if (p.epsilon) params.epsilon = *p.epsilon;
-    if (p.sigma) params.sigma = *p.sigma;
-    // A new sigma moves the default cutoff with it, unless the cutoff is given too.
-    if (p.cutoff) {
-      params.cutoff = *p.cutoff;
-    } else if (sigma_changed) {
-      params.cutoff = scenario.simulation.cutoff * params.sigma;
+    try {
+      // The parser has resolved these once already; only a Scenario made in code can fail here.
+      table.set(a, b,
+                resolve_pair(p.potential, p.parameters, table(a, b), scenario.simulation.cutoff,
+                             p.allow_short_cutoff));
+    } catch (const ParameterError& e) {
+      throw InputError(fmt::format("pair ({}, {}).{}: {}", p.a, p.b, e.key, e.what()),
+                       p.origin.of(e.key), e.hint);
     }
-    table.set(a, b, params);
   }
   return table;
 }
@@ -457,9 +455,9 @@ Model<D> build_model(const Scenario& scenario) {
     model.bodies.push_back({body.name, body.role, kept.size(), n_bonds});
   }
 
-  // Pair loop, then springs (which cancel the pair loop's LJ between bonded partners), then
+  // Pair loop (the neighbour list leaves out pairs bonded with exclude_lj), then springs, then
   // external fields. Without bonds there is no bond term at all.
-  model.forces.add(std::make_unique<PairForce<D, LennardJones>>(system.pairs));
+  if (auto pair = make_pair_force<D>(system.pairs)) model.forces.add(std::move(pair));
   if (!system.bonds.empty()) model.forces.add(std::make_unique<BondForce<D>>(system.pairs));
   for (const GravitySection& g : scenario.gravity)
     model.forces.add(std::make_unique<Gravity<D>>(

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "macromd/engine/build_model.hpp"
+#include "macromd/force/lennard_jones.hpp"
 #include "macromd/scene/shape.hpp"
 
 namespace macromd {
@@ -43,6 +44,14 @@ UnitsReport derive(const Scenario& scenario, const UnitsSection& u) {
   }();
   const PairTable pairs = make_pair_table(scenario);
   const PairParams& pair = pairs(species, species);
+  // The crystal's elastic constants are lattice sums of the 12/6 potential
+  // (analysis/lattice_elasticity.hpp): another potential has no such sums yet.
+  if (pair.potential != LennardJones::kName)
+    throw InputError(
+        fmt::format("units: body '{}': the pair ({}, {}) uses potential '{}', but units are "
+                    "derived only from a Lennard-Jones (\"lj\") crystal",
+                    body->name, body->species, body->species, pair.potential),
+        u.origin.of("body"), "give the units without deriving them, or use potential \"lj\"");
   const LatticeKind kind = dim == 2 ? LatticeKind::kHex : LatticeKind::kFcc;
 
   UnitsReport report;

@@ -53,12 +53,7 @@ class IdIndex {
 }  // namespace
 
 template <int D>
-BondForce<D>::BondForce(const PairTable& lj) : n_species_(lj.size()), cancel_lj_(true) {
-  lj_.clear();
-  lj_.reserve(static_cast<std::size_t>(n_species_) * n_species_);
-  for (int a = 0; a < n_species_; ++a)
-    for (int b = 0; b < n_species_; ++b) lj_.push_back(LennardJones::prepare(lj(a, b)));
-}
+BondForce<D>::BondForce(const PairTable& pairs) : pair_(std::in_place, pairs) {}
 
 template <int D>
 void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neighbors) const {
@@ -94,9 +89,9 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
   }
   for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
   const std::size_t n_slots = first[n];
-  for (auto* c : {&bond_, &a_, &b_, &b_copy_, &pair_}) c->resize(n_slots);
+  for (auto* c : {&bond_, &a_, &b_, &b_copy_}) c->resize(n_slots);
   for (auto* c : {&rest_length_, &stiffness_, &damping_, &max_stretch_}) c->resize(n_slots);
-  for (auto* c : {&cancel_, &broken_, &broke_}) c->assign(n_slots, 0);
+  for (auto* c : {&excluded_, &broken_, &broke_}) c->assign(n_slots, 0);
 
   const auto distance2 = [&](std::size_t i, std::size_t j) {
     double r2 = 0.0;
@@ -138,13 +133,11 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
     a_[s] = ia;
     b_[s] = ib;
     b_copy_[s] = best;
-    pair_[s] =
-        cancel_lj_ ? static_cast<std::uint32_t>(p.species[ia] * n_species_ + p.species[ib]) : 0u;
     rest_length_[s] = bond.rest_length;
     stiffness_[s] = bond.stiffness;
     damping_[s] = bond.damping;
     max_stretch_[s] = bond.break_strain * bond.rest_length;
-    cancel_[s] = cancel_lj_ && bond.exclude_lj;
+    excluded_[s] = bond.exclude_lj;
   }
 
   // Each particle's slots, as a and as b, in bond order: the sums do not depend on the order
@@ -200,15 +193,12 @@ void BondForce<D>::evaluate(System<D>& system) const {
   const std::uint32_t* __restrict a = a_.data();
   const std::uint32_t* __restrict b = b_.data();
   const std::uint32_t* __restrict b_copy = b_copy_.data();
-  const std::uint32_t* __restrict pair = pair_.data();
   const double* __restrict r0 = rest_length_.data();
   const double* __restrict k = stiffness_.data();
   const double* __restrict c = damping_.data();
   const double* __restrict max_stretch = max_stretch_.data();
-  const std::uint8_t* __restrict cancel = cancel_.data();
   const std::uint8_t* __restrict broken = broken_.data();
   std::uint8_t* __restrict broke = broke_.data();
-  const LennardJones::Pair* __restrict lj = lj_.data();
 
   // Pass 1: each bond once, by one thread, which also decides whether it breaks. Branch-free,
   // so that it vectorises: a broken bond, or one breaking now, is computed and then zeroed.
@@ -227,17 +217,10 @@ void BondForce<D>::evaluate(System<D>& system) const {
     const bool acts = !broken[s] && !breaks && r > 0.0;
     broke[s] = breaks;
     n_broke += breaks;
-    // F/r along r_a - r_b: spring -k (r - r0) / r, dashpot -c ((v_a - v_b) . u) / r; minus the
-    // pair loop's LJ for excluded pairs inside the cutoff.
+    // F/r along r_a - r_b: spring -k (r - r0) / r, dashpot -c ((v_a - v_b) . u) / r.
     const double inv_r = 1.0 / r;
-    double fr = -(k[s] * stretch + c[s] * dv_dx * inv_r) * inv_r;
-    double e = 0.5 * k[s] * stretch * stretch;
-    const LennardJones::Pair& pp = lj[pair[s]];
-    const bool inside = cancel[s] && r2 < pp.rc2;
-    const PairTerm t = LennardJones::evaluate(r2, pp);
-    fr -= inside ? t.force_over_r : 0.0;
-    e -= inside ? t.energy : 0.0;
-    fr = acts ? fr : 0.0;
+    const double e = 0.5 * k[s] * stretch * stretch;
+    const double fr = acts ? -(k[s] * stretch + c[s] * dv_dx * inv_r) * inv_r : 0.0;
     for (int d = 0; d < D; ++d) fb[d][s] = fr * dx[d];
     if constexpr (kTally) {
       eb[s] = acts ? e : 0.0;
@@ -253,6 +236,7 @@ void BondForce<D>::evaluate(System<D>& system) const {
       broken_[s] = 1;
       system.bonds[bond_[s]].broken = true;
     }
+    give_back_pair_terms<kTally>(system);
   }
 
   // Pass 2: each particle sums its bonds in bond order, by one thread: deterministic.
@@ -277,6 +261,36 @@ void BondForce<D>::evaluate(System<D>& system) const {
       for (int q = 0; q < kSym; ++q) vir[q][i] += 0.5 * wi[q];
     }
   }
+}
+
+// The bonds that broke in this evaluation (broke_) and excluded their pair: the pair's force,
+// energy and virial at this step go into the bond's slot, which pass 2 sums, since the pair
+// loop did not see the pair. The list rebuilds with the pair in it before the next step.
+template <int D>
+template <bool kTally>
+void BondForce<D>::give_back_pair_terms(System<D>& system) const {
+  const auto& p = system.particles;
+  bool changed = false;
+  for (std::size_t s = 0; s < a_.size(); ++s) {
+    if (!broke_[s] || !excluded_[s]) continue;
+    changed = true;
+    if (!pair_) continue;
+    double dx[D], r2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      dx[d] = p.x[d][a_[s]] - p.x[d][b_copy_[s]];
+      r2 += dx[d] * dx[d];
+    }
+    const PairTerm t = (*pair_)(p.species[a_[s]], p.species[b_[s]], r2);
+    for (int d = 0; d < D; ++d) force_[d][s] = t.force_over_r * dx[d];
+    if constexpr (kTally) {
+      energy_[s] = t.energy;
+      int m = 0;
+      for (int i = 0; i < D; ++i) virial_[m++][s] = dx[i] * dx[i] * t.force_over_r;
+      for (int i = 0; i < D; ++i)
+        for (int j = i + 1; j < D; ++j) virial_[m++][s] = dx[i] * dx[j] * t.force_over_r;
+    }
+  }
+  if (changed) ++system.exclusion_changes;
 }
 
 template <int D>

@@ -13,13 +13,13 @@
 // alone by the one thread that evaluates it, so the same bonds break at the same step for any
 // number of threads.
 //
-// Lennard-Jones exclusion: the pair loop (force/pair_force.hpp) knows nothing of bonds and
-// sums LJ over every pair of the neighbour list, bonded or not. A bond with exclude_lj
-// subtracts exactly that pair's LJ force, energy and virial (same parameters, same cutoff
-// test, the same partner copy), so bonded partners feel only the spring, up to round-off: the
-// cancellation leaves |F_LJ| times a few 1e-16, negligible at bond lengths (|F_LJ| ~ 1e2 at
-// r = 0.9 sigma) but growing as r^-13 under strong compression. The pair loop, which is what
-// costs, is untouched: a scenario without bonds does not even create this term.
+// Pair exclusion: the partners of a bond with exclude_lj are left out of the neighbour list
+// (neighbor/exclusions.hpp), so they feel only the spring and this term adds nothing for them.
+// In the step a bond breaks, this term adds the pair interaction of the two partners (the
+// nearest copy, the model's potential, force/potentials.hpp's PairEvaluator) that the list
+// left out, and bumps System::exclusion_changes so that the list takes the pair back in from
+// the next step: the pair interacts from the step the bond breaks, as it would have if it had
+// never been excluded.
 //
 // Periodic boxes: the partner is the nearest of its copies (owned or ghost, neighbor/halo.hpp),
 // so a bond may cross a periodic face if it is shorter than the ghost layer (cutoff + skin) and
@@ -33,23 +33,24 @@
 // System::bonds are read at that refresh: change them before a run, not in the middle of one.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "macromd/core/species.hpp"
 #include "macromd/force/force_term.hpp"
-#include "macromd/force/lennard_jones.hpp"
+#include "macromd/force/potentials.hpp"
 
 namespace macromd {
 
 template <int D>
 class BondForce final : public ForceTerm<D> {
  public:
-  // Springs only: the model has no LJ pair term to cancel, and exclude_lj has no effect.
+  // Springs only: the model has no pair term, and a breaking bond gives nothing back.
   BondForce() = default;
-  // The model also has PairForce<D, LennardJones> built from `lj`: bonds with exclude_lj
-  // cancel it between their partners.
-  explicit BondForce(const PairTable& lj);
+  // The model's pair term is made from `pairs`: a bond with exclude_lj that breaks gives its
+  // partners their pair interaction in the step it breaks.
+  explicit BondForce(const PairTable& pairs);
 
   [[nodiscard]] std::string_view name() const override { return "bonds"; }
   void compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const override;
@@ -64,10 +65,10 @@ class BondForce final : public ForceTerm<D> {
   template <bool kTally>
   void evaluate(System<D>& system) const;
 
-  int n_species_ = 1;
-  bool cancel_lj_ = false;
-  // n_species_^2 pairs; without LJ to cancel one pair with rc2 = 0, which nothing is inside.
-  std::vector<LennardJones::Pair> lj_{LennardJones::Pair{0.0, 0.0, 0.0, 0.0, 0.0}};
+  template <bool kTally>
+  void give_back_pair_terms(System<D>& system) const;
+
+  std::optional<PairEvaluator> pair_;
 
   // Caches, valid for one neighbour-list build (key below).
   mutable const void* key_list_ = nullptr;
@@ -76,12 +77,12 @@ class BondForce final : public ForceTerm<D> {
   mutable std::int64_t refreshes_ = 0;
   // Per slot (the unbroken bonds whose partners are both present, ordered by the index of a),
   // as columns for a vectorised pass: the bond in System::bonds, the owned indices of a and b,
-  // the copy of b nearest to a (b itself or one of its ghosts), the LJ pair to cancel, the
-  // bond's parameters and state.
-  mutable std::vector<std::uint32_t> bond_, a_, b_, b_copy_, pair_;
+  // the copy of b nearest to a (b itself or one of its ghosts), the bond's parameters and
+  // state (excluded_: the bond excludes its pair from the neighbour list).
+  mutable std::vector<std::uint32_t> bond_, a_, b_, b_copy_;
   mutable std::vector<double> rest_length_, stiffness_, damping_;
   mutable std::vector<double> max_stretch_;  // break_strain * rest_length (infinite: never)
-  mutable std::vector<std::uint8_t> cancel_, broken_, broke_;
+  mutable std::vector<std::uint8_t> excluded_, broken_, broke_;
   // Per owned particle, its slots as 2 * slot + (1 if it is the bond's b), in bond order.
   mutable std::vector<std::uint32_t> row_start_, row_;
   // Scratch of a refresh, kept for its capacity; index_a_ holds per bond the index of a, then

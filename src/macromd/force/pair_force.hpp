@@ -17,11 +17,17 @@ namespace macromd {
 template <int D, class Potential>
 class PairForce final : public ForceTerm<D> {
  public:
+  using Pair = typename Potential::Pair;
+
   explicit PairForce(const PairTable& table) : n_species_(table.size()) {
     params_.reserve(static_cast<std::size_t>(n_species_) * n_species_);
     for (int a = 0; a < n_species_; ++a)
       for (int b = 0; b < n_species_; ++b) params_.push_back(Potential::prepare(table(a, b)));
   }
+  // Prepared coefficients of every species pair (a, b) at a * n_species + b, which is how
+  // force/make_pair_force.cpp gives a pair without interaction a zeroed Pair (rc2 = 0).
+  PairForce(int n_species, std::vector<Pair> params)
+      : n_species_(n_species), params_(std::move(params)) {}
 
   [[nodiscard]] std::string_view name() const override { return "pair"; }
 

@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
 #include "macromd/core/error.hpp"
+#include "macromd/force/potentials.hpp"
 #include "macromd/io/atomic_file.hpp"
 
 namespace macromd {
@@ -67,12 +69,31 @@ std::string lammps_settings(const PairTable& pairs, const Box<D>& box) {
     out += fmt::format("# Reflecting faces are: fix walls all wall/reflect{}\n", walls);
   if (D == 2) out += "# 2D: fix flat all enforce2d\n";
   out += "# Not exported: bonds (springs), gravity, drag, tool and fixed-group motion.\n";
-  out += fmt::format("pair_style lj/cut {:.17g}\n", pairs.max_cutoff());
+  std::vector<std::string> styles;  // LAMMPS styles of the pairs, in order of appearance
   for (int a = 0; a < pairs.size(); ++a)
-    for (int b = a; b < pairs.size(); ++b)
-      out += fmt::format("pair_coeff {} {} {:.17g} {:.17g} {:.17g}  # {} {}\n", a + 1, b + 1,
-                         pairs(a, b).epsilon, pairs(a, b).sigma, pairs(a, b).cutoff,
-                         pairs.species()[a].name, pairs.species()[b].name);
+    for (int b = a; b < pairs.size(); ++b) {
+      const std::string style = lammps_style(pairs(a, b));
+      if (std::find(styles.begin(), styles.end(), style) == styles.end()) styles.push_back(style);
+    }
+  if (styles.size() == 1 && styles[0] == "lj/cut") {
+    out += fmt::format("pair_style lj/cut {:.17g}\n", pairs.max_cutoff());
+    for (int a = 0; a < pairs.size(); ++a)
+      for (int b = a; b < pairs.size(); ++b)
+        out += fmt::format("pair_coeff {} {} {:.17g} {:.17g} {:.17g}  # {} {}\n", a + 1, b + 1,
+                           pairs(a, b).epsilon, pairs(a, b).sigma, pairs(a, b).cutoff,
+                           pairs.species()[a].name, pairs.species()[b].name);
+  } else {
+    // Each pair its own style (force/potentials.hpp knows the translation).
+    const double rc = std::max(pairs.max_cutoff(), 1e-6);  // zero needs a cutoff > 0
+    out += "pair_style hybrid";
+    for (const std::string& style : styles) out += fmt::format(" {} {:.17g}", style, rc);
+    out += "\n";
+    for (int a = 0; a < pairs.size(); ++a)
+      for (int b = a; b < pairs.size(); ++b)
+        out += fmt::format("pair_coeff {} {} {}  # {} {}\n", a + 1, b + 1,
+                           lammps_pair_coeff(pairs(a, b)), pairs.species()[a].name,
+                           pairs.species()[b].name);
+  }
   out += "pair_modify shift yes\n";
   return out;
 }

@@ -71,7 +71,8 @@ bool NeighborList<D>::update_if_needed(System<D>& system) {
   const bool same_particles = x_at_build_[0].size() == n;
   const double moved2 = same_particles ? max_displacement2(system) : 0.0;
   if (moved2 > skin_ * skin_) require_no_missed_pairs(system);
-  if (!same_particles || moved2 > 0.25 * skin_ * skin_ || any_escaped(system)) {
+  if (!same_particles || moved2 > 0.25 * skin_ * skin_ || any_escaped(system) ||
+      system.exclusion_changes != exclusion_changes_at_build_) {
     rebuild(system);
     return true;
   }
@@ -127,7 +128,14 @@ void NeighborList<D>::rebuild(System<D>& system) {
   count_.assign(n, 0);
   block_length_.assign((n + kLanes - 1) / kLanes, 0);
   if (stride_ == 0) stride_ = 16;
-  while (!fill(system)) {
+  exclusions_.build(system.bonds, std::span<const std::int64_t>(p.id.data(), n));
+  exclusion_changes_at_build_ = system.exclusion_changes;
+  if (exclusions_.empty()) {
+    while (!fill<false>(system)) {
+    }
+  } else {
+    while (!fill<true>(system)) {
+    }
   }
   pad_rows();
   for (int d = 0; d < D; ++d) x_at_build_[d].assign(p.x[d].begin(), p.x[d].begin() + n);
@@ -135,6 +143,7 @@ void NeighborList<D>::rebuild(System<D>& system) {
 }
 
 template <int D>
+template <bool kExclude>
 bool NeighborList<D>::fill(const System<D>& system) {
   const auto& p = system.particles;
   const std::size_t n = p.n_local();
@@ -193,6 +202,19 @@ bool NeighborList<D>::fill(const System<D>& system) {
         for (std::size_t q = 0; q < n_cand; ++q) {
           selected[k] = cand[q];
           k += static_cast<std::size_t>(r2[q] < range2) & static_cast<std::size_t>(cand[q] != i);
+        }
+        if constexpr (kExclude) {
+          // Drop the bonded partners (every copy: ghosts carry their source's id), in order.
+          const auto excluded = exclusions_.of(i);
+          if (!excluded.empty()) {
+            std::size_t kept = 0;
+            for (std::size_t m = 0; m < k; ++m) {
+              const std::int64_t id = p.id[selected[m]];
+              if (!std::binary_search(excluded.begin(), excluded.end(), id))
+                selected[kept++] = selected[m];
+            }
+            k = kept;
+          }
         }
         std::uint32_t* out = table_.data() + (i / kLanes) * stride_ * kLanes + i % kLanes;
         const std::size_t kept = std::min(k, stride_);

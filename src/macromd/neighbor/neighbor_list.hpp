@@ -18,13 +18,16 @@
 // an open face. A particle that moved more than the whole skin did so in a single step, and
 // the run stops as unstable (RunError) rather than go on with missed pairs. A rebuild also removes
 // escaped particles, wraps periodic coordinates, sorts the owned particles in cell order (for cache
-// locality) and makes the ghosts anew.
+// locality) and makes the ghosts anew. Pairs of bonded partners whose bond excludes them
+// (neighbor/exclusions.hpp) are left out of the rows; a change of those exclusions (a bond
+// that broke, System::exclusion_changes) also makes the list rebuild.
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "macromd/core/system.hpp"
 #include "macromd/neighbor/cell_grid.hpp"
+#include "macromd/neighbor/exclusions.hpp"
 #include "macromd/neighbor/halo.hpp"
 
 namespace macromd {
@@ -68,7 +71,10 @@ class NeighborList {
   void require_no_missed_pairs(const System<D>& system) const;
   void define_grid(const System<D>& system);
   void sort_in_cell_order(System<D>& system);
-  // Fills the table; returns false (and raises stride_) if a row overflowed.
+  // Fills the table, leaving out excluded pairs when kExclude (a run with bonds that exclude
+  // their pair: runs without keep the plain loop); returns false (and raises stride_) if a row
+  // overflowed.
+  template <bool kExclude>
   bool fill(const System<D>& system);
   void pad_rows();
 
@@ -83,6 +89,8 @@ class NeighborList {
   std::vector<std::uint32_t> table_;
   std::vector<std::uint32_t> count_;
   std::vector<std::uint32_t> block_length_;
+  Exclusions exclusions_;
+  std::int64_t exclusion_changes_at_build_ = 0;
   std::array<std::vector<double>, D> x_at_build_;
 };
 

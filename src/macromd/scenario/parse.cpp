@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "macromd/scenario/overrides.hpp"
+#include "macromd/scenario/pair_section.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 #include "macromd/scenario/toml_text.hpp"
@@ -44,7 +45,6 @@ const Names kThermostatTypes = {"rescale", "langevin"};
 const Names kBoxKeys = {"lo", "hi", "boundary"};
 const Names kBoundaries = {"periodic", "reflecting", "open"};
 const Names kSpeciesKeys = {"name", "mass", "epsilon", "sigma"};
-const Names kPairKeys = {"species", "epsilon", "sigma", "cutoff"};
 const Names kBodyKeys = {"name",        "species", "shape", "lattice", "import",        "velocity",
                          "temperature", "role",    "start", "stop",    "allow_overlap", "bonds"};
 const Names kBondKeys = {"factor", "stiffness", "damping", "break_strain", "exclude_lj", "join"};
@@ -347,14 +347,13 @@ class Validator {
       r.require("species", "species = [\"a\", \"b\"]");
       const auto names = *r.strings("species");
       if (names.size() == 2) r.rename(fmt::format("pair ({}, {})", names[0], names[1]));
-      r.allow_only(kPairKeys);
       r.check(names.size() == 2, "species",
               fmt::format("expected an array of 2 species names, got {}", names.size()));
       const auto* array = r.find("species")->as_array();
       for (std::size_t i = 0; i < 2; ++i) {
         check_species((*array)[i], fmt::format("{}[{}]", r.key_path("species"), i), names[i]);
       }
-      PairSection p;
+      PairSection p = read_pair_section(r, names[0], names[1], scenario_);
       p.a = names[0];
       p.b = names[1];
       const auto key = std::minmax(p.a, p.b);
@@ -363,9 +362,6 @@ class Validator {
         r.fail("species", fmt::format("the pair ({}, {}) is given twice", key.first, key.second),
                it->second.line > 0 ? fmt::format("first at line {}", it->second.line) : "");
       }
-      p.epsilon = optional_positive(r, "epsilon");
-      p.sigma = optional_positive(r, "sigma");
-      p.cutoff = optional_positive(r, "cutoff");
       p.origin = r.origin();
       scenario_.pairs.push_back(std::move(p));
     }
@@ -1020,6 +1016,13 @@ class Validator {
           "{} is a {} fill{}; a material is matched on a {} lattice filled by spacing or density",
           at, body->lattice->type, body->lattice->count ? " by count" : "", crystal);
     }
+    for (const PairSection& pair : scenario_.pairs)  // the crystal's elasticity is LJ's
+      if (problem.empty() && pair.a == body->species && pair.b == body->species &&
+          pair.potential != "lj")
+        problem = fmt::format(
+            "{}: the pair ({}, {}) uses potential '{}', but units are derived only from a "
+            "Lennard-Jones (\"lj\") crystal",
+            at, pair.a, pair.b, pair.potential);
     if (!problem.empty()) {
       const std::string hint = "or give sigma, epsilon and mass directly";
       if (r.has("body")) r.fail("body", problem, hint);

@@ -154,9 +154,10 @@ std::string to_resolved_toml(const Scenario& s) {
 
   for (const auto& p : s.pairs) {
     out += fmt::format("\n[[pair]]\nspecies = {}\n", toml_strings({p.a, p.b}));
-    if (p.epsilon) out += fmt::format("epsilon = {}\n", toml_float(*p.epsilon));
-    if (p.sigma) out += fmt::format("sigma = {}\n", toml_float(*p.sigma));
-    if (p.cutoff) out += fmt::format("cutoff = {}\n", toml_float(*p.cutoff));
+    if (p.potential != "lj") out += fmt::format("potential = {}\n", toml_string(p.potential));
+    for (const auto& [key, value] : p.parameters)
+      out += fmt::format("{} = {}\n", key, toml_float(value));
+    if (p.allow_short_cutoff) out += "allow_short_cutoff = true\n";
   }
 
   for (const auto& st : s.stages) {

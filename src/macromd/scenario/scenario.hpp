@@ -10,6 +10,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "macromd/core/error.hpp"
@@ -72,10 +74,20 @@ struct SpeciesSection {
   Origin origin;
 };
 
+// A [[pair]] table (scenario/pair_section.cpp reads it, force/potentials.hpp resolves it).
 struct PairSection {
-  std::string a, b;                              // species names
-  std::optional<double> epsilon, sigma, cutoff;  // unset = mixed default
+  std::string a, b;                // species names
+  std::string potential = "lj";    // a name of force/potentials.hpp
+  std::vector<std::pair<std::string, double>> parameters;  // as written, in schema order
+  bool allow_short_cutoff = false;  // a cutoff inside the repulsive core is meant
   Origin origin;
+
+  // The parameter `key` as written; unset = the potential's default.
+  [[nodiscard]] std::optional<double> value(std::string_view key) const {
+    for (const auto& [name, v] : parameters)
+      if (name == key) return v;
+    return std::nullopt;
+  }
 };
 
 // A shape: a primitive, or a union/difference of shapes.
