@@ -12,8 +12,7 @@
 #include <string>
 
 #include "macromd/engine/simulation.hpp"
-#include "macromd/force/lennard_jones.hpp"
-#include "macromd/force/pair_force.hpp"
+#include "macromd/force/make_pair_force.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/scene/liquid.hpp"
 
@@ -29,7 +28,7 @@ int run(int cells, std::int64_t steps, double density, double temperature, int t
   System<D> system = make_lattice_liquid<D>(spec);
   const std::size_t n = system.particles.n_local();
   ForceField<D> forces;
-  forces.add(std::make_unique<PairForce<D, LennardJones>>(system.pairs));
+  forces.add(make_pair_force<D>(system.pairs));  // what a run builds: the LJ loop
   Simulation<D> sim(std::move(system), std::move(forces), EngineSettings{});
   sim.add_observer(std::make_unique<ThermoLog<D>>(thermo_every, "", nullptr));
   sim.setup();

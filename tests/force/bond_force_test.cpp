@@ -12,7 +12,9 @@
 #include <random>
 
 #include "macromd/force/lennard_jones.hpp"
+#include "macromd/force/make_pair_force.hpp"
 #include "macromd/force/pair_force.hpp"
+#include "macromd/force/potentials.hpp"
 #include "macromd/scene/bonds.hpp"
 
 namespace macromd {
@@ -195,6 +197,55 @@ TEST(BondForce, BondedPartnersFeelOnlyTheSpringWhenLennardJonesIsExcluded) {
     const double expected = spring_force + (r < 2.5 ? lj.force_over_r * r : 0.0);
     EXPECT_NEAR(s.particles.f[1][index_of(s, 1)], -expected * 0.8, 1e-11) << "r = " << r;
   }
+}
+
+TEST(BondForce, BondedPartnersAreExcludedWhateverTheirPairPotential) {
+  // Morse between the partners, and the list leaves the pair out: only the spring acts.
+  System<2> s = open_system<2>(20.0);
+  s.pairs.set(0, 1,
+              resolve_pair("morse", std::vector<std::pair<std::string, double>>{
+                                        {"d0", 2.0}, {"alpha", 3.0}, {"r0", 1.0}, {"cutoff", 2.5}},
+                           s.pairs(0, 1), 2.5, false));
+  s.particles.add({{5.0, 5.0}}, {}, 0, 1);
+  s.particles.add({{5.9, 5.0}}, {}, 1, 2);
+  const double k = 25.0, r0 = 1.1;
+  s.bonds.push_back(spring(1, 2, r0, k));
+  ForceField<2> forces;
+  forces.add(make_pair_force<2>(s.pairs));
+  forces.add(std::make_unique<BondForce<2>>(s.pairs));
+  NeighborList<2> list(s.pairs.max_cutoff(), 0.3);
+  compute(s, forces, list);
+  EXPECT_EQ(list.count(index_of(s, 1)), 0u);
+  EXPECT_NEAR(s.particles.f[0][index_of(s, 1)], k * (0.9 - r0), 1e-12);
+  EXPECT_NEAR(total_energy(s), 0.5 * k * (0.9 - r0) * (0.9 - r0), 1e-12);
+}
+
+TEST(BondForce, ABreakingBondGivesItsPairInteractionBackInTheStepItBreaks) {
+  System<2> s = open_system<2>(20.0);
+  s.particles.add({{5.0, 5.0}}, {}, 0, 1);
+  s.particles.add({{6.25, 5.0}}, {}, 0, 2);  // strain 0.25 > 0.2: breaks at once
+  Bond bond = spring(1, 2, 1.0, 10.0);
+  bond.break_strain = 0.2;
+  s.bonds.push_back(bond);
+  ForceField<2> forces;
+  forces.add(make_pair_force<2>(s.pairs));
+  forces.add(std::make_unique<BondForce<2>>(s.pairs));
+  NeighborList<2> list(s.pairs.max_cutoff(), 0.3);
+  compute(s, forces, list);
+  const PairTerm lj = LennardJones::evaluate(1.25 * 1.25, LennardJones::prepare(s.pairs(0, 0)));
+  ASSERT_TRUE(s.bonds[0].broken);
+  EXPECT_EQ(list.count(index_of(s, 1)), 0u);  // still excluded in this step's list ...
+  EXPECT_EQ(s.particles.f[0][index_of(s, 1)], -lj.force_over_r * 1.25);  // ... yet LJ acts
+  EXPECT_EQ(total_energy(s), lj.energy);
+  EXPECT_EQ(s.exclusion_changes, 1);
+
+  // The next update rebuilds with the pair in the list, and the pair loop gives the same.
+  EXPECT_TRUE(list.update_if_needed(s));
+  EXPECT_EQ(list.count(index_of(s, 1)), 1u);
+  forces.compute(s, list, true);
+  EXPECT_EQ(s.particles.f[0][index_of(s, 1)], -lj.force_over_r * 1.25);
+  EXPECT_EQ(total_energy(s), lj.energy);
+  EXPECT_EQ(s.exclusion_changes, 1);
 }
 
 TEST(BondForce, PeriodicBondReachesTheNearestCopyOfItsPartner) {
