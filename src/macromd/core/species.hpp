@@ -28,7 +28,7 @@ struct PairParams {
   double sigma = 1.0;
   double cutoff = 2.5;  // absolute, in reduced length units; 0 for "none"
   std::string potential = "lj";
-  std::vector<std::pair<std::string, double>> coefficients;
+  std::vector<std::pair<std::string, double>> coefficients{};
 
   // The coefficient called `name` (0 when absent: the potential's schema makes sure it is not).
   [[nodiscard]] double coefficient(std::string_view name) const {

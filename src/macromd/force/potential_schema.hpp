@@ -1,7 +1,7 @@
 #pragma once
 // What a pair potential declares about its parameters, so that the scenario's [[pair]] table
 // can be read, defaulted and checked without the reader knowing any potential by name
-// (force/potentials.hpp lists the potentials; scenario/parse.cpp and engine/build_model.cpp ask
+// (force/potentials.hpp lists the potentials; scenario/pair_section.cpp and setup/build_model.cpp ask
 // it). A potential is a struct with
 //   kName                    its name in `potential = "..."`
 //   kParameters              its parameters (ParameterSpec below), in the order LAMMPS's
