@@ -10,6 +10,7 @@ option(MACROMD_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(MACROMD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MACROMD_TESTS "Build the test suite" ON)
 option(MACROMD_BENCH "Build the benchmarks" ON)
+option(MACROMD_FUZZ "Build only the libFuzzer targets (clang; preset fuzz, fuzz/)" OFF)
 
 # ccache, when installed, makes rebuilds after small edits (and of several checkouts) cheap.
 find_program(MACROMD_CCACHE ccache)
@@ -23,6 +24,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # H5MD trajectories (io/h5md_file.cpp is the only user of the HDF5 C API).
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+# Checkpoint checksums (io/checkpoint_file.cpp).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MACROMD_NATIVE)
@@ -43,12 +46,17 @@ if(NOT MACROMD_GIT_COMMIT)
 endif()
 configure_file(src/macromd/version.hpp.in ${CMAKE_BINARY_DIR}/generated/macromd/version.hpp @ONLY)
 
+if(MACROMD_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 file(GLOB_RECURSE MACROMD_SOURCES CONFIGURE_DEPENDS src/macromd/*.cpp)
 list(FILTER MACROMD_SOURCES EXCLUDE REGEX "src/macromd/app/main\\.cpp$")
 add_library(macromd STATIC ${MACROMD_SOURCES})
 target_include_directories(macromd PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(macromd PUBLIC OpenMP::OpenMP_CXX fmt::fmt PkgConfig::CAIRO)
-target_link_libraries(macromd PRIVATE PkgConfig::HDF5)
+target_link_libraries(macromd PRIVATE PkgConfig::HDF5 PkgConfig::XXHASH)
 
 add_executable(macromd_cli src/macromd/app/main.cpp)
 set_target_properties(macromd_cli PROPERTIES OUTPUT_NAME macromd)
@@ -56,6 +64,7 @@ target_link_libraries(macromd_cli PRIVATE macromd)
 
 if(MACROMD_TESTS)
   enable_testing()
+  add_subdirectory(fuzz)  # the replay builds of the fuzz targets, run by tests/fuzz
   add_subdirectory(tests)
 endif()
 if(MACROMD_BENCH)

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/memory_estimate.hpp"
 #include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
 #include "macromd/app/scenario_loading.hpp"
@@ -29,8 +30,11 @@ std::size_t engine_bytes(const Simulation<D>& sim) {
 }
 
 template <int D>
-int check_scenario(const Scenario& scenario) {
+int check_scenario(const Scenario& scenario, const CommonOptions& options) {
   validate_outputs(scenario);
+  const MemoryEstimate estimate = estimate_memory<D>(scenario);
+  const std::optional<MemoryLimit> limit = memory_limit(options.max_memory);
+  require_memory(estimate, limit);
   const std::optional<UnitsReport> units = scenario_units(scenario);
   Model<D> model = build_model<D>(scenario);
   const System<D>& system = model.system;
@@ -92,6 +96,9 @@ int check_scenario(const Scenario& scenario) {
   const std::size_t bytes = engine_bytes(sim);
   fmt::print("memory: {:.1f} MB in the engine ({} ghosts, {} neighbour slots per particle)\n",
              bytes / 1e6, sim.system().particles.n_ghost(), sim.neighbors().stride());
+  fmt::print("memory estimated before building: {} at the peak{}\n", format_bytes(estimate.total()),
+             limit ? fmt::format(", {} available ({})", format_bytes(limit->bytes), limit->source)
+                   : "");
   const std::int64_t trial =
       std::min<std::int64_t>(20, std::max<std::int64_t>(scenario.total_steps(), 1));
   const auto start = std::chrono::steady_clock::now();
@@ -109,7 +116,7 @@ int check_scenario(const Scenario& scenario) {
 
 int check_command(const CommonOptions& options) {
   const Scenario scenario = load_with_overrides(options);
-  return with_dimension(scenario, [&]<int D>() { return check_scenario<D>(scenario); });
+  return with_dimension(scenario, [&]<int D>() { return check_scenario<D>(scenario, options); });
 }
 
 }  // namespace macromd

@@ -13,6 +13,7 @@ struct CommonOptions {
   std::string scenario;
   std::vector<std::string> sets;  // --set key.path=value, in order
   int threads = 0;                // 0: OpenMP's default
+  std::string max_memory;         // --max-memory: the memory a run may use (app/memory_estimate)
 };
 
 struct RunOptions : CommonOptions {

@@ -8,6 +8,7 @@
 
 #include "macromd/app/commands.hpp"
 #include "macromd/app/compare_command.hpp"
+#include "macromd/app/stop_signals.hpp"
 #include "macromd/app/sweep_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
@@ -43,6 +44,7 @@ int run_demo(int cells, std::int64_t steps, std::int64_t interval) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ignore_file_size_signal();  // a file-size limit becomes a write error naming the file
   CLI::App app{"macromd: macro-scale molecular dynamics with quasi-particles"};
   app.set_version_flag("--version", fmt::format("macromd {} ({})", kVersion, kGitCommit));
   app.require_subcommand(1);
@@ -71,6 +73,8 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
     cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")
         ->check(CLI::Range(1, 4096));
+    cmd->add_option("--max-memory", opts->max_memory,
+                    "memory the run may use, e.g. 8G (default: MemAvailable or the cgroup limit)");
   }
   run_cmd->add_option("--out", run.out, "run directory (default runs/<simulation.name>)");
   run_cmd->add_flag("--force", run.force, "replace an existing run directory");

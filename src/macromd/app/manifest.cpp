@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/version.hpp"
 
@@ -54,8 +56,42 @@ std::string manifest_json(const Manifest& m) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// Spaces after the JSON of a run's first manifest (JSON allows trailing whitespace): room that
+// the last one can take by overwriting in place when a full disk or a file-size limit refuses
+// the atomic rewrite, so that the status is still told.
+constexpr std::size_t kReserve = 4096;
+
+bool overwrite_in_place(const std::string& path, const std::string& content) {
+  std::FILE* f = std::fopen(path.c_str(), "r+b");
+  if (!f) return false;
+  bool ok = std::fseek(f, 0, SEEK_END) == 0;
+  const long size = ok ? std::ftell(f) : -1;
+  ok = ok && size >= 0 && content.size() <= static_cast<std::size_t>(size);
+  if (ok) {
+    std::string padded = content;
+    padded.resize(static_cast<std::size_t>(size) - 1, ' ');
+    padded += '\n';
+    ok = std::fseek(f, 0, SEEK_SET) == 0 &&
+         std::fwrite(padded.data(), 1, padded.size(), f) == padded.size() &&
+         std::fflush(f) == 0 && fsync(fileno(f)) == 0;
+  }
+  return std::fclose(f) == 0 && ok;
+}
+
+}  // namespace
+
 void write_manifest(const std::string& path, const Manifest& m) {
-  write_file_atomically(path, manifest_json(m));
+  std::string json = manifest_json(m);
+  if (m.status == "running") json += std::string(kReserve, ' ') + "\n";
+  try {
+    write_file_atomically(path, json);
+  } catch (const RunError& e) {
+    if (m.status == "running" || !overwrite_in_place(path, json)) throw;
+    throw RunError(fmt::format("{} (the status was written over the first manifest instead)",
+                               e.what()));
+  }
 }
 
 std::string utc_now_iso8601() {

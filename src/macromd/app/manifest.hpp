@@ -26,7 +26,7 @@ struct Manifest {
   double atom_steps_per_second = 0.0;
   std::int64_t neighbor_rebuilds = 0;
   std::int64_t lost = 0;
-  std::string status = "running";  // running, completed, failed
+  std::string status = "running";  // running, completed, failed, unstable, interrupted
   std::string error;
   int exit_status = 0;
   std::optional<UnitSystem> units;  // the scenario's [units], written as "units" when set

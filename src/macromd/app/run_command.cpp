@@ -11,14 +11,19 @@
 #include "macromd/app/commands.hpp"
 #include "macromd/app/field_outputs.hpp"
 #include "macromd/app/manifest.hpp"
+#include "macromd/app/memory_estimate.hpp"
 #include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
 #include "macromd/app/run_directory.hpp"
 #include "macromd/app/scenario_loading.hpp"
+#include "macromd/app/stop_signals.hpp"
+#include "macromd/app/system_frame.hpp"
 #include "macromd/core/error.hpp"
+#include "macromd/core/stop_request.hpp"
 #include "macromd/engine/build_model.hpp"
 #include "macromd/engine/scenario_units.hpp"
 #include "macromd/io/atomic_file.hpp"
+#include "macromd/io/extxyz.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/render/snapshot_observer.hpp"
@@ -26,9 +31,30 @@
 namespace macromd {
 namespace {
 
+// Exit statuses of a run (docs/cli.md): 0 completed, 1 failed, 3 unstable, 128 + signal
+// interrupted (130 SIGINT, 143 SIGTERM); 2, bad input, comes from main's InputError handler.
+constexpr int kFailed = 1;
+constexpr int kUnstable = 3;
+
+// Writes the last good state of an unstable run beside its manifest; returns what to add to the
+// message (where it is, or why it is not there).
+template <int D>
+std::string write_last_good(const Simulation<D>& sim, const std::string& path) {
+  const LastGoodState<D>& good = sim.last_good();
+  if (good.empty()) return "; no finite state was kept";
+  try {
+    write_extxyz(path, last_good_frame(sim.system(), good));
+  } catch (const std::exception& e) {
+    return fmt::format("; the last good state could not be written: {}", e.what());
+  }
+  return fmt::format("; the last finite state (step {}) is in {}", good.step, path);
+}
+
 template <int D>
 int run_scenario(const Scenario& scenario, const RunOptions& options) {
+  const StopSignals stop_signals;  // SIGINT, SIGTERM: stop at a step boundary
   validate_outputs(scenario);
+  require_memory(estimate_memory<D>(scenario), memory_limit(options.max_memory));
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
   Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
@@ -45,6 +71,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   std::vector<std::string> inputs = {scenario.file};
   for (const BodySection& body : scenario.bodies)
     if (body.import) inputs.push_back(body.import->resolved_file);
+  if (const int signal_number = stop_requested()) {
+    std::cerr << "interrupted by " << signal_name(signal_number)
+              << " before the run started; nothing was written\n";
+    return 128 + signal_number;
+  }
   const RunDirectory held =
       RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs);
   const auto in_dir = [&dir](const char* file) {
@@ -106,6 +137,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   try {
     sim.setup();
     for (const StageSection& stage : scenario.stages) {
+      if (stop_requested()) break;
       sim.set_tools_move(stage.tools_move);
       sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every,
                          thermostat_groups(sim.system(), stage));
@@ -113,14 +145,27 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                        stage.thermostat_type == "langevin" ? stage.thermostat_damping : 0.0);
       sim.run(stage.steps);
     }
-    sim.finish();
-    manifest.status = "completed";
+    if (const int signal_number = stop_requested()) {
+      // Outputs stay as they are (every line and frame so far is flushed; growing files keep
+      // their .part names), so the directory shows truthfully how far the run came.
+      manifest.status = "interrupted";
+      manifest.error = fmt::format("stopped by {} at step {} of {}", signal_name(signal_number),
+                                   sim.system().step, last_step);
+      status = 128 + signal_number;
+    } else {
+      sim.finish();
+      manifest.status = "completed";
+    }
+  } catch (const InstabilityError& e) {
+    manifest.status = "unstable";
+    manifest.error = e.what() + write_last_good(sim, in_dir("last_good.extxyz"));
+    status = kUnstable;
   } catch (const std::exception& e) {
-    if (progress) progress->clear_line();
     manifest.status = "failed";
     manifest.error = e.what();
-    status = 1;
+    status = kFailed;
   }
+  if (status != 0 && progress) progress->clear_line();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.end_time = utc_now_iso8601();
@@ -131,13 +176,23 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   manifest.neighbor_rebuilds = sim.neighbors().rebuilds();
   manifest.lost = sim.system().lost;
   manifest.exit_status = status;
-  write_manifest(in_dir("manifest.json"), manifest);
-  if (status != 0) {
+  std::string manifest_problem;  // told after the run's own end, which matters more
+  try {
+    write_manifest(in_dir("manifest.json"), manifest);
+  } catch (const RunError& e) {
+    manifest_problem = fmt::format("error: {}\n", e.what());
+  }
+  if (manifest.status == "interrupted")
+    std::cerr << "interrupted: " << manifest.error << "; " << dir
+              << " holds every line and frame written so far (files named .part are "
+                 "incomplete)\n";
+  else if (status != 0)
     std::cerr << "error: " << manifest.error << "\n"
               << "the run stopped at step " << sim.system().step << "; " << dir
               << " holds what was written so far (files still named .part are incomplete)\n";
-    return status;
-  }
+  std::cerr << manifest_problem;
+  if (status != 0) return status;
+  if (!manifest_problem.empty()) return kFailed;  // completed, but its manifest cannot say so
   if (!options.quiet)
     fmt::print(
         "done: {} steps in {:.2f} s, {:.3g} atom-steps/s, {} neighbour-list rebuilds, "

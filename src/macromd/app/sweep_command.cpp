@@ -19,6 +19,7 @@
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
+#include "macromd/io/csv_field.hpp"
 #include "macromd/io/field_csv_reader.hpp"
 #include "macromd/io/field_vti.hpp"
 #include "macromd/render/line_plot.hpp"
@@ -87,14 +88,8 @@ void write_spread(const std::string& value_dir, int replicas, const std::string&
 
 [[nodiscard]] std::string csv_text(const std::vector<ConvergenceRow>& rows) {
   std::string out = "from,to,x,field,cells,l1,l2,linf\n";
-  const auto quoted = [](const std::string& s) {
-    if (s.find_first_of(",\"") == std::string::npos) return s;
-    std::string q = "\"";
-    for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
   for (const ConvergenceRow& r : rows)
-    out += fmt::format("{},{},{},{},{},{},{},{}\n", quoted(r.from), quoted(r.to), r.x, r.field,
+    out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_field(r.from), csv_field(r.to), r.x, r.field,
                        r.cells, r.l1, r.l2, r.linf);
   return out;
 }

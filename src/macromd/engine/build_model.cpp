@@ -493,10 +493,56 @@ Model<D> build_model(const Scenario& scenario) {
   return model;
 }
 
+namespace {
+
+// The first forces F(0), computed by prepare(), refused where they cannot work: not finite (an
+// epsilon of 1e300 overflows at the starting distance), or so large that the first step moves a
+// free particle further than the neighbour skin, whatever its velocity, so that the run would
+// stop as unstable at step 1. Leap-frog's first drift is v(0) dt + F(0) dt^2 / (2 m).
+template <int D>
+void check_start_forces(const Simulation<D>& sim, const Scenario& scenario) {
+  const System<D>& system = sim.system();
+  const auto& p = system.particles;
+  const double dt = sim.settings().dt, skin = sim.settings().skin;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    const Group<D>& g = system.groups[p.group[i]];
+    const std::string& species = system.pairs.species()[p.species[i]].name;
+    const auto at_species = [&] {
+      for (const SpeciesSection& s : scenario.species)
+        if (s.name == species) return s.origin.of("epsilon");
+      return SourcePosition{};
+    }();
+    double f2 = 0.0, v2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      f2 += p.f[d][i] * p.f[d][i];
+      v2 += p.v[d][i] * p.v[d][i];
+    }
+    if (!std::isfinite(f2) || (i < p.pe.size() && !std::isfinite(p.pe[i])))
+      throw InputError(fmt::format("the force or energy of particle {} (species '{}', body '{}') "
+                                   "at the start is not a finite number: the potential "
+                                   "overflows a double at the starting distance",
+                                   p.id[i], species, g.name),
+                       at_species, "use a smaller epsilon, or start the particles further apart");
+    if (g.motion != Motion::kFree) continue;
+    const double m = system.pairs.mass(p.species[i]);
+    const double drift = std::sqrt(f2) * dt * dt / (2.0 * m) - std::sqrt(v2) * dt;
+    if (drift > skin)
+      throw InputError(
+          fmt::format("the starting force on particle {} (species '{}', body '{}'), {:.4g}, "
+                      "moves it at least {:.4g} in the first step of {}, more than the "
+                      "neighbour skin ({}): the run would stop as unstable at step 1",
+                      p.id[i], species, g.name, std::sqrt(f2), drift, dt, skin),
+          at_species, "use a smaller epsilon or timestep, or start the particles further apart");
+  }
+}
+
+}  // namespace
+
 template <int D>
 void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario) {
   try {
     sim.prepare();
+    check_start_forces(sim, scenario);
   } catch (const CloseStartError& e) {
     // Groups are bodies, in order: point at the later of the two bodies, the one that was
     // placed where there was no room.

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "macromd/core/error.hpp"
+#include "macromd/core/stop_request.hpp"
 #include "macromd/integrate/langevin.hpp"
 #include "macromd/integrate/velocity_rescale.hpp"
 #include "macromd/integrate/wall_motion.hpp"
@@ -138,6 +139,7 @@ void Simulation<D>::prepare() {
   tools_.open(system_);
   tools_.start(system_, neighbors_.rebuilds());
   integrator_.start_from_whole_step(system_);
+  last_good_.take(system_);
   prepared_ = true;
 }
 
@@ -155,12 +157,13 @@ template <int D>
 void Simulation<D>::run(std::int64_t steps) {
   if (!ready_) setup();
   const std::int64_t last = system_.step + steps;
-  while (system_.step < last) {
+  while (system_.step < last && !stop_requested()) {
     if (!tools_.empty()) tools_.before_step(system_);
     integrator_.advance(system_);  // kick with F(n), drift to n+1, reflect
     if (thermostat_every_ > 0 && system_.step % thermostat_every_ == 0)
       rescale_velocities(system_, thermostat_temperature_, thermostat_groups_);
-    neighbors_.update_if_needed(system_);  // Verlet list with skin; ghosts follow
+    if (neighbors_.update_if_needed(system_))  // Verlet list with skin; ghosts follow
+      last_good_.take(system_);                 // positions just checked finite
     const Due due = due_at(system_.step);
     forces_.compute(system_, neighbors_, due.state);  // F(n+1); energies if observed
     if (langevin_damping_ > 0.0)

@@ -10,6 +10,7 @@
 #include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/engine/last_good_state.hpp"
 #include "macromd/engine/observer.hpp"
 #include "macromd/force/force_term.hpp"
 #include "macromd/integrate/explosion.hpp"
@@ -43,6 +44,7 @@ class Simulation {
   // first run() (which calls it if needed).
   void setup();
   // Advances `steps` steps. May be called again (stages); observers keep their intervals.
+  // Returns early, at a step boundary, when a stop was requested (core/stop_request.hpp).
   void run(std::int64_t steps);
   // Lets every observer complete its files.
   void finish();
@@ -69,6 +71,8 @@ class Simulation {
   [[nodiscard]] const ToolLedger<D>& tools() const { return tools_; }
   [[nodiscard]] const EngineSettings& settings() const { return settings_; }
   [[nodiscard]] std::array<std::vector<double>, D> whole_step_velocities() const;
+  // The state at the last neighbour-list build that was finite (for a run that goes unstable).
+  [[nodiscard]] const LastGoodState<D>& last_good() const { return last_good_; }
 
  private:
   struct Due {
@@ -96,6 +100,7 @@ class Simulation {
   double langevin_temperature_ = 0.0;
   double langevin_damping_ = 0.0;
   std::vector<Explosion<D>> explosions_;  // not yet applied
+  LastGoodState<D> last_good_;
 };
 
 // Two particles that start too close, by global id: an InputError that callers who know where

@@ -124,7 +124,7 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
       if (!system.box.periodic(d)) continue;
       const double dx = p.x[d][ia] - p.x[d][best];
       if (std::abs(dx) > 0.5 * system.box.length(d))
-        throw RunError(fmt::format(
+        throw InstabilityError(fmt::format(
             "the run went unstable at step {}: the bond between particles {} and {} spans "
             "{:.4g} along {} across a periodic face, more than the ghost layer ({:.4g}) or "
             "half the box ({:.4g}) allows (stiffen the bonds, let them break, or enlarge the "

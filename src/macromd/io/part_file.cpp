@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <stdio_ext.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -33,17 +36,31 @@ void PartFile::check_usable() const {
   if (!file_) throw RunError(fmt::format("cannot write {}: it is already complete", path_));
 }
 
+void PartFile::cut_back(long whole) {
+  // The frame that failed may be half on disk: drop it, and what stdio still holds of it, so
+  // that the file ends with its last whole frame. Shrinking needs no space, so it works on a
+  // full disk and under a file-size limit.
+  __fpurge(file_);
+  if (whole >= 0) (void)!ftruncate(fileno(file_), whole);
+}
+
 void PartFile::append(std::string_view text) {
   check_usable();
-  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0)
-    fail("write", std::strerror(errno));
+  const long whole = std::ftell(file_);
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0) {
+    const int error = errno;
+    cut_back(whole);
+    fail("write", std::strerror(error));
+  }
 }
 
 void PartFile::append_with(const std::function<void(std::FILE*)>& write) {
   check_usable();
+  const long whole = std::ftell(file_);
   try {
     write(file_);
   } catch (const RunError& e) {
+    cut_back(whole);
     fail("write", e.what());
   }
 }

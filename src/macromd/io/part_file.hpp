@@ -1,8 +1,8 @@
 #pragma once
 // An output file that grows during a run (a trajectory with every frame appended): written as
 // `path.part` and renamed to `path` only when complete(), so that a file under its final name is
-// always whole. A run that stops early leaves `path.part`, whole up to its last frame unless the
-// failure was in the middle of writing one.
+// always whole. A run that stops early leaves `path.part`, whole up to its last frame (a frame
+// whose write failed is cut off again; only a kill in the middle of a write leaves half a one).
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -20,8 +20,9 @@ class PartFile {
   PartFile& operator=(const PartFile&) = delete;
 
   // Appends `text` and flushes, so that a full disk shows up at the frame that hit it. Throws
-  // RunError naming the file; after a failure every further append throws too (the file may end
-  // in half a frame) and complete() leaves it as `path.part`.
+  // RunError naming the file; the failed frame is cut off again, so the file ends with its last
+  // whole frame. After a failure every further append throws too and complete() leaves it as
+  // `path.part`.
   void append(std::string_view text);
   // As append(), for writers that print to a stream themselves (`write` throws RunError on a
   // failed write, as write_extxyz_frame does).
@@ -37,6 +38,7 @@ class PartFile {
  private:
   [[noreturn]] void fail(std::string_view what, std::string_view reason);
   void check_usable() const;
+  void cut_back(long whole);
 
   std::string path_;
   std::FILE* file_ = nullptr;

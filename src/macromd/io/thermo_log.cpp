@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <stdio_ext.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 
 #include "macromd/core/error.hpp"
+#include "macromd/io/csv_field.hpp"
 
 namespace macromd {
 
@@ -31,15 +35,23 @@ std::string ThermoLog<D>::csv_header(const std::vector<ToolAccount<D>>& tools,
       "step,time,n_particles,temperature,kinetic_energy,potential_energy,total_energy,pressure";
   for (int d = 0; d < D; ++d) h += fmt::format(",momentum_{}", kAxisName[d]);
   h += ",lost,neighbor_rebuilds,bonds_broken";
+  // Names are the user's: quoted as RFC 4180 asks when they hold a comma or a quote.
+  const auto column = [&h](const std::string& name) {
+    h += ',';
+    h += csv_field(name);
+  };
   for (const ToolAccount<D>& a : tools) {
     const std::string prefix = fmt::format("{}.{}.", a.kinematic ? "tool" : "fixed", a.name);
-    for (int d = 0; d < D; ++d) h += fmt::format(",{}force_{}", prefix, kAxisName[d]);
-    if (a.kinematic) h += fmt::format(",{0}work,{0}travel,{0}penetration", prefix);
+    for (int d = 0; d < D; ++d) column(fmt::format("{}force_{}", prefix, kAxisName[d]));
+    if (a.kinematic)
+      for (const char* q : {"work", "travel", "penetration"}) column(prefix + q);
   }
   // A plane without friction feels only a normal force: one force column, along its axis.
-  for (const Wall& w : walls)
-    h += fmt::format(",wall.{0}.force_{1},wall.{0}.work,wall.{0}.position", w.name,
-                     kAxisName[w.axis]);
+  for (const Wall& w : walls) {
+    column(fmt::format("wall.{}.force_{}", w.name, kAxisName[w.axis]));
+    column(fmt::format("wall.{}.work", w.name));
+    column(fmt::format("wall.{}.position", w.name));
+  }
   if (fragments) h += ",fragments,largest_fragment";
   return h;
 }
@@ -71,14 +83,25 @@ void ThermoLog<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   if (csv_ && !header_written_) {
     // The tool columns are known only once the engine has opened its ledger.
     const std::string si = time_unit_si_ > 0 ? ",time_si" : "";
-    std::fputs((csv_header(t.tools, t.walls, t.fragments.has_value()) + si + "\n").c_str(), csv_);
+    const std::string header = csv_header(t.tools, t.walls, t.fragments.has_value()) + si + "\n";
+    if (std::fputs(header.c_str(), csv_) == EOF)
+      throw RunError(fmt::format("cannot write {}.part: {}", csv_path_, std::strerror(errno)));
     header_written_ = true;
   }
   if (csv_) {
     const std::string si = time_unit_si_ > 0 ? fmt::format(",{:.15g}", t.time * time_unit_si_) : "";
     const std::string row = csv_row(t) + si + "\n";
-    if (std::fputs(row.c_str(), csv_) == EOF)
-      throw RunError(fmt::format("cannot write {}.part: {}", csv_path_, std::strerror(errno)));
+    // Flushed at every line: what a stopped or killed run leaves is whole up to its last row. A
+    // row that fails (full disk, file-size limit) is cut off again, so the file stays whole.
+    const long whole = std::ftell(csv_);
+    if (std::fputs(row.c_str(), csv_) == EOF || std::fflush(csv_) != 0) {
+      const std::string reason = std::strerror(errno);
+      __fpurge(csv_);
+      if (whole >= 0) (void)!ftruncate(fileno(csv_), whole);
+      std::fclose(csv_);
+      csv_ = nullptr;
+      throw RunError(fmt::format("cannot write {}.part: {}", csv_path_, reason));
+    }
   }
   if (table_) {
     *table_ << line_prefix_;
@@ -103,7 +126,11 @@ void ThermoLog<D>::finish(const System<D>&) {
   csv_ = nullptr;
   if (!flushed || !closed)
     throw RunError(fmt::format("cannot complete {}.part: {}", csv_path_, std::strerror(errno)));
-  std::filesystem::rename(csv_path_ + ".part", csv_path_);
+  std::error_code ec;
+  std::filesystem::rename(csv_path_ + ".part", csv_path_, ec);
+  if (ec)
+    throw RunError(fmt::format("cannot rename {}.part to {}: {}", csv_path_, csv_path_,
+                               ec.message()));
 }
 
 template class ThermoLog<2>;

@@ -230,6 +230,10 @@ class Validator {
     r.allow_only(allowed);
     if (fallback.empty()) r.require("name");
     r.check(!name.empty(), "name", "must not be empty");
+    // Every other character is kept and quoted where a format needs it (CSV as RFC 4180); a
+    // line break or NUL would end a header line or a C string early in some reader.
+    r.check(name.find_first_of(std::string_view("\n\r\0", 3)) == std::string::npos, "name",
+            "must not contain a line break or NUL");
     const auto [it, inserted] = seen.emplace(name, r.key_position("name"));
     if (!inserted) {
       r.fail("name", fmt::format("duplicate {} name '{}'", kind, name),
@@ -292,11 +296,22 @@ class Validator {
     box.lo = r.vector("lo", dim()).value_or(std::vector<double>(dim(), 0.0));
     r.require("hi");
     box.hi = *r.vector("hi", dim());
+    double volume = 1.0;
     for (std::size_t axis = 0; axis < dim(); ++axis) {
       r.check(
           box.hi[axis] > box.lo[axis], "hi",
           fmt::format("hi[{}] = {} must be > lo[{}] = {}", axis, box.hi[axis], axis, box.lo[axis]));
+      // Finite corners can still overflow: hi - lo, and the volume the densities divide by.
+      const double length = box.hi[axis] - box.lo[axis];
+      r.check(std::isfinite(length), "hi",
+              fmt::format("hi[{0}] - lo[{0}] = {1} - ({2}) overflows a double", axis, box.hi[axis],
+                          box.lo[axis]),
+              "a box of at most about 1e300 on a side");
+      volume *= length;
     }
+    r.check(std::isfinite(volume), "hi",
+            fmt::format("the box's {} overflows a double", dim() == 2 ? "area" : "volume"),
+            "make the box smaller");
     box.boundary.assign(dim(), "periodic");
     if (const auto* node = r.find("boundary")) {
       const std::string path = r.key_path("boundary");
@@ -374,6 +389,7 @@ class Validator {
   void read_stages() {
     std::map<std::string, SourcePosition> seen;
     const double dt = scenario_.simulation.timestep;
+    std::int64_t total_steps = 0;
     auto tables = required_tables("stage", "stage");
     for (std::size_t i = 0; i < tables.size(); ++i) {
       TableReader& r = tables[i];
@@ -387,12 +403,19 @@ class Validator {
       }
       if (const auto steps = r.integer("steps")) {
         r.check(*steps > 0, "steps", fmt::format("must be > 0, got {}", *steps));
+        // Step numbers are 64-bit: a count near 2^63 would overflow when added to the step
+        // the stage starts at, and the stage would be skipped as if it had run.
+        r.check(*steps <= kMaxTotalSteps, "steps",
+                fmt::format("{} is too many steps: at most {} over the whole run", *steps,
+                            kMaxTotalSteps));
         s.steps = *steps;
       } else if (const auto time = r.number("time")) {
         r.check(*time > 0, "time", fmt::format("must be > 0, got {}", *time));
         const double steps = std::round(*time / dt);
         r.check(steps >= 1, "time", fmt::format("{} is less than one timestep ({})", *time, dt));
-        r.check(steps < 1e15, "time", fmt::format("{} is too many timesteps", steps));
+        r.check(steps <= static_cast<double>(kMaxTotalSteps), "time",
+                fmt::format("{} is too many timesteps: at most {} over the whole run", steps,
+                            kMaxTotalSteps));
         s.steps = static_cast<std::int64_t>(steps);
         s.time = *time;
       } else {
@@ -422,6 +445,9 @@ class Validator {
           s.thermostat_every = positive_integer(t, "every", 10);
         }
       }
+      r.check(s.steps <= kMaxTotalSteps - total_steps, r.has("steps") ? "steps" : "time",
+              fmt::format("the stages add up to more than {} steps", kMaxTotalSteps));
+      total_steps += s.steps;
       s.origin = r.origin();
       scenario_.stages.push_back(std::move(s));
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -287,11 +288,33 @@ std::vector<Vec<D>> fill_shape(const Shape<D>& shape, const LatticeSpec& lattice
   return fill_crystal(shape, lattice, *kind, clip, region);
 }
 
+template <int D>
+double estimate_fill_count(const Shape<D>& shape, const LatticeSpec& lattice,
+                           const Bounds<D>& clip) {
+  if (lattice.count) return static_cast<double>(std::max<std::int64_t>(*lattice.count, 0));
+  double density = 0.0;
+  const auto kind = crystal_kind(lattice.type);
+  if (lattice.density) {
+    density = *lattice.density;
+  } else if (lattice.spacing && kind && planar(*kind) == (D == 2) && *lattice.spacing > 0.0) {
+    Lattice<D> l;
+    l.kind = *kind;
+    l.a = constant_for_spacing(*kind, *lattice.spacing);
+    density = l.density();
+  }
+  if (!(density > 0.0)) return 0.0;
+  const Bounds<D> region = intersection(shape.bounds(), clip);
+  if (is_empty(region)) return 0.0;
+  if (!is_finite(region)) return std::numeric_limits<double>::infinity();
+  return density * shape_volume(shape, clip);
+}
+
 template std::vector<Vec<2>> fill_shape<2>(const Shape<2>&, const LatticeSpec&, const Bounds<2>&,
                                            std::uint64_t, std::uint64_t,
                                            const std::array<bool, 2>&);
 template std::vector<Vec<3>> fill_shape<3>(const Shape<3>&, const LatticeSpec&, const Bounds<3>&,
                                            std::uint64_t, std::uint64_t,
                                            const std::array<bool, 3>&);
-
+template double estimate_fill_count<2>(const Shape<2>&, const LatticeSpec&, const Bounds<2>&);
+template double estimate_fill_count<3>(const Shape<3>&, const LatticeSpec&, const Bounds<3>&);
 }  // namespace macromd

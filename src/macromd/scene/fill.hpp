@@ -54,4 +54,12 @@ template <int D>
     const Shape<D>& shape, const LatticeSpec& lattice, const Bounds<D>& clip, std::uint64_t seed,
     std::uint64_t stream, const std::type_identity_t<std::array<bool, D>>& periodic = {});
 
+// About how many points fill_shape would place, without placing them (a memory estimate before
+// any work): the lattice's number density times the volume of shape ∩ clip, or the count asked
+// for. Infinite for an unbounded region; 0 when the lattice is not understood (fill_shape then
+// says why).
+template <int D>
+[[nodiscard]] double estimate_fill_count(const Shape<D>& shape, const LatticeSpec& lattice,
+                                         const Bounds<D>& clip);
+
 }  // namespace macromd

@@ -1,0 +1,35 @@
+# Fuzz targets (docs/reliability.md). Two builds of the same four targets:
+# - MACROMD_FUZZ=ON (preset `fuzz`, clang): libFuzzer binaries with ASan and UBSan over a small
+#   library of just the code under test, for campaigns (scripts/fuzz);
+# - otherwise (the normal build): the same targets with replay_main.cpp, which the test suite
+#   runs over the seed corpus and every input that once crashed (fuzz/corpus/<target>/).
+set(MACROMD_FUZZ_TARGETS scenario lammps_data extxyz checkpoint)
+set(MACROMD_FUZZ_SOURCES
+  ${CMAKE_SOURCE_DIR}/src/macromd/core/error.cpp
+  ${CMAKE_SOURCE_DIR}/src/macromd/io/atomic_file.cpp
+  ${CMAKE_SOURCE_DIR}/src/macromd/io/checkpoint_file.cpp
+  ${CMAKE_SOURCE_DIR}/src/macromd/io/extxyz.cpp
+  ${CMAKE_SOURCE_DIR}/src/macromd/io/lammps_data.cpp)
+file(GLOB MACROMD_FUZZ_SCENARIO_SOURCES ${CMAKE_SOURCE_DIR}/src/macromd/scenario/*.cpp)
+
+if(MACROMD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MACROMD_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  add_library(macromd_fuzzed STATIC ${MACROMD_FUZZ_SOURCES} ${MACROMD_FUZZ_SCENARIO_SOURCES})
+  target_compile_options(macromd_fuzzed PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_include_directories(macromd_fuzzed PUBLIC ${CMAKE_SOURCE_DIR}/src
+                             ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(macromd_fuzzed PUBLIC fmt::fmt PkgConfig::XXHASH)
+  foreach(t ${MACROMD_FUZZ_TARGETS})
+    add_executable(fuzz_${t} ${t}_fuzz.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE macromd_fuzzed)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+else()
+  foreach(t ${MACROMD_FUZZ_TARGETS})
+    add_executable(fuzz_replay_${t} ${t}_fuzz.cpp replay_main.cpp)
+    target_link_libraries(fuzz_replay_${t} PRIVATE macromd)
+  endforeach()
+endif()
