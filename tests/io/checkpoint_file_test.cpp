@@ -134,6 +134,24 @@ TEST(CheckpointFile, WritesAtomicallyAndReadsBack) {
   EXPECT_THROW((void)read_checkpoint_file(dir.file("missing.mdcp")), CheckpointError);
 }
 
+// fuzz/make_checkpoint_seeds.py writes the layout with its own XXH64 in Python: the two
+// implementations agree on every byte.
+TEST(CheckpointFile, ReadsTheSeedsWrittenByAnIndependentPythonEncoder) {
+  const std::string dir = std::string(MACROMD_SOURCE_DIR) + "/fuzz/corpus/checkpoint/";
+  const Checkpoint c = read_checkpoint_file(dir + "sections_3d.mdcp",
+                                            {.dimension = 3, .scenario_hash = checksum64("scenario")});
+  EXPECT_EQ(c.step, 123456);
+  ASSERT_EQ(c.sections.size(), 3u);
+  EXPECT_EQ(c.sections[0].name, "particles");
+  ASSERT_EQ(c.sections[0].bytes.size(), 768u);
+  EXPECT_EQ(static_cast<unsigned char>(c.sections[0].bytes[255]), 255u);
+  EXPECT_EQ(*c.find("thermostat"), "counter=17");
+  EXPECT_EQ(read_checkpoint_file(dir + "empty_2d.mdcp").dimension, 2);
+  std::ifstream in(dir + "sections_3d.mdcp", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(encode_checkpoint(c), bytes);
+}
+
 TEST(CheckpointStore, KeepsTheNewestNAndFallsBackPastADamagedOne) {
   testing::TempDir dir("macromd_ckpt_store");
   CheckpointStore store(dir.file("checkpoints"), 2);

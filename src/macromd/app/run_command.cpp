@@ -19,6 +19,7 @@
 #include "macromd/app/stop_signals.hpp"
 #include "macromd/app/system_frame.hpp"
 #include "macromd/core/error.hpp"
+#include "macromd/core/instability_error.hpp"
 #include "macromd/core/stop_request.hpp"
 #include "macromd/engine/build_model.hpp"
 #include "macromd/engine/scenario_units.hpp"

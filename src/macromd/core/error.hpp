@@ -34,12 +34,4 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A run whose state can no longer be trusted (a coordinate not finite, a particle that moved
-// further in one step than the neighbour list allows): `macromd run` ends it as "unstable"
-// with exit status 3 and writes the last good state it kept.
-class InstabilityError : public RunError {
- public:
-  using RunError::RunError;
-};
-
 }  // namespace macromd

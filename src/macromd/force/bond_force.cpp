@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "macromd/core/error.hpp"
+#include "macromd/core/instability_error.hpp"
 
 namespace macromd {
 namespace {

@@ -9,6 +9,7 @@
 
 #include "macromd/core/boundary_rules.hpp"
 #include "macromd/core/error.hpp"
+#include "macromd/core/instability_error.hpp"
 
 namespace macromd {
 

@@ -3,6 +3,7 @@
 // box, species, pairs and stages, bodies (they name species), external fields (they name
 // species and bodies), output.
 #include "macromd/scenario/parse.hpp"
+#include "macromd/scenario/step_limit.hpp"
 
 #include <fmt/format.h>
 
