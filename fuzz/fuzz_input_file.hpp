@@ -12,8 +12,9 @@ namespace macromd::fuzz {
 
 inline const std::string& input_path(const char* extension) {
   static const std::string path = [extension] {
-    const std::filesystem::path dir =
-        std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+    const std::filesystem::path dir = std::filesystem::is_directory("/dev/shm")
+                                          ? "/dev/shm"
+                                          : std::filesystem::temp_directory_path();
     return (dir / ("macromd_fuzz_" + std::to_string(getpid()) + extension)).string();
   }();
   return path;

@@ -70,11 +70,13 @@ INSTANTIATE_TEST_SUITE_P(Files, BadGuard, ::testing::ValuesIn(bad_files()), [](c
 });
 
 TEST(Guards, MemoryRefusalsSayTheEstimateAndWhatItIsMadeOf) {
-  const Result body = macromd(fmt::format("check '{}'", (kBad / "body-of-1e10-particles.toml").string()));
+  const Result body =
+      macromd(fmt::format("check '{}'", (kBad / "body-of-1e10-particles.toml").string()));
   EXPECT_NE(body.output.find("body 'big' (about 1.15e+10 particles)"), std::string::npos)
       << body.output;
   EXPECT_NE(body.output.find(" TB"), std::string::npos) << body.output;
-  const Result profile = macromd(fmt::format("check '{}'", (kBad / "profile-of-1e12-bins.toml").string()));
+  const Result profile =
+      macromd(fmt::format("check '{}'", (kBad / "profile-of-1e12-bins.toml").string()));
   EXPECT_NE(profile.output.find("profile 'fine' (1e+12 bins)"), std::string::npos)
       << profile.output;
   EXPECT_NE(profile.output.find(" PB"), std::string::npos) << profile.output;
@@ -109,9 +111,9 @@ TEST(Guards, CheckTellsTheAvailableMemoryItMeasured) {
 TEST(Guards, StepCountThatWouldOverflowIsRefusedNotSkipped) {
   for (const char* command : {"check", "run"}) {
     testing::TempDir dir("macromd_steps");
-    const Result r = macromd(fmt::format(
-        "{} '{}' --set stage.press.steps=9223372036854775807{}", command, kQuickstart,
-        std::string(command) == "run" ? " --out '" + dir.file("run") + "'" : ""));
+    const Result r = macromd(
+        fmt::format("{} '{}' --set stage.press.steps=9223372036854775807{}", command, kQuickstart,
+                    std::string(command) == "run" ? " --out '" + dir.file("run") + "'" : ""));
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("stage 'press'.steps: 9223372036854775807 is too many steps"),
               std::string::npos)

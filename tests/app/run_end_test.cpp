@@ -134,7 +134,9 @@ void expect_interrupted_by(int signal_number, int expected_status, const char* n
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   const std::vector<std::string> rows = lines_of(text);
-  const auto fields = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
+  const auto fields = [](const std::string& line) {
+    return std::count(line.begin(), line.end(), ',');
+  };
   for (const std::string& row : rows) EXPECT_EQ(fields(row), fields(rows.front())) << row;
   EXPECT_EQ(std::stoll(rows.back().substr(0, rows.back().find(','))), steps - steps % 10)
       << "thermo stops at " << rows.back() << " but the run reached step " << steps;
@@ -186,9 +188,9 @@ TEST(RunEnd, FileSizeLimitIsAnErrorNamingTheFile) {
   std::ofstream(scenario) << long_scenario(kTrajectory);
   const fs::path out = dir.path() / "run";
   // 256 blocks of 1 KiB: the trajectory (~8 kB a frame) passes it after a few dozen frames.
-  const testing::Result r = testing::run_macromd(fmt::format(
-      "--version >/dev/null && ulimit -f 256 && {} run --quiet '{}' --out '{}'", MACROMD_BINARY,
-      scenario.string(), out.string()));
+  const testing::Result r = testing::run_macromd(
+      fmt::format("--version >/dev/null && ulimit -f 256 && OMP_NUM_THREADS=1 {} run --quiet '{}' --out '{}'",
+                  MACROMD_BINARY, scenario.string(), out.string()));
   expect_failed_write(r, out, "trajectory.extxyz", "File too large");
   EXPECT_LE(fs::file_size(out / "trajectory.extxyz.part"), 256u * 1024u);
 }
@@ -253,8 +255,8 @@ TEST(RunEnd, ReadOnlyFolderIsAnErrorNamingItAndKeepsWhatIsThere) {
   std::ofstream(short_scenario) << text;
   const fs::path folder = dir.path() / "ro";
   const fs::path run = folder / "run";
-  ASSERT_EQ(testing::run_macromd(fmt::format("run --quiet '{}' --out '{}'",
-                                             short_scenario.string(), run.string()))
+  ASSERT_EQ(testing::run_macromd(
+                fmt::format("run --quiet '{}' --out '{}'", short_scenario.string(), run.string()))
                 .status,
             0);
   const std::string before = slurp(run / "thermo.csv");
@@ -268,8 +270,10 @@ TEST(RunEnd, ReadOnlyFolderIsAnErrorNamingItAndKeepsWhatIsThere) {
       "{0} run --quiet {1} --out {2}/run --force; echo status=$?",
       MACROMD_BINARY, scenario.string(), folder.string());
   if (root) {
-    command = in_mount_namespace(fmt::format("mount --bind -o ro {0} {0} && {1}", folder.string(), runs));
-    if (command.empty()) GTEST_SKIP() << "root without a mount namespace cannot make a folder read-only";
+    command =
+        in_mount_namespace(fmt::format("mount --bind -o ro {0} {0} && {1}", folder.string(), runs));
+    if (command.empty())
+      GTEST_SKIP() << "root without a mount namespace cannot make a folder read-only";
   } else {
     fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
     fs::permissions(run, fs::perms::owner_read | fs::perms::owner_exec);

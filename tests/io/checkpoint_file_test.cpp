@@ -83,10 +83,10 @@ TEST(CheckpointFile, RefusesEveryTruncationAndSaysSo) {
   const std::string bytes = encode_checkpoint(sample());
   for (std::size_t n = 0; n < bytes.size(); ++n)
     ASSERT_NE(message_of(bytes.substr(0, n)), "(accepted)") << "cut at " << n;
-  EXPECT_NE(message_of(bytes.substr(0, bytes.size() - 1))
-                .find(fmt::format("is truncated: {} of its {} bytes", bytes.size() - 1,
-                                  bytes.size())),
-            std::string::npos)
+  EXPECT_NE(
+      message_of(bytes.substr(0, bytes.size() - 1))
+          .find(fmt::format("is truncated: {} of its {} bytes", bytes.size() - 1, bytes.size())),
+      std::string::npos)
       << message_of(bytes.substr(0, bytes.size() - 1));
   EXPECT_NE(message_of(bytes + "x").find("1 bytes after its end"), std::string::npos);
 }
@@ -138,8 +138,8 @@ TEST(CheckpointFile, WritesAtomicallyAndReadsBack) {
 // implementations agree on every byte.
 TEST(CheckpointFile, ReadsTheSeedsWrittenByAnIndependentPythonEncoder) {
   const std::string dir = std::string(MACROMD_SOURCE_DIR) + "/fuzz/corpus/checkpoint/";
-  const Checkpoint c = read_checkpoint_file(dir + "sections_3d.mdcp",
-                                            {.dimension = 3, .scenario_hash = checksum64("scenario")});
+  const Checkpoint c = read_checkpoint_file(
+      dir + "sections_3d.mdcp", {.dimension = 3, .scenario_hash = checksum64("scenario")});
   EXPECT_EQ(c.step, 123456);
   ASSERT_EQ(c.sections.size(), 3u);
   EXPECT_EQ(c.sections[0].name, "particles");

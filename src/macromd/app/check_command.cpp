@@ -96,9 +96,9 @@ int check_scenario(const Scenario& scenario, const CommonOptions& options) {
   const std::size_t bytes = engine_bytes(sim);
   fmt::print("memory: {:.1f} MB in the engine ({} ghosts, {} neighbour slots per particle)\n",
              bytes / 1e6, sim.system().particles.n_ghost(), sim.neighbors().stride());
-  fmt::print("memory estimated before building: {} at the peak{}\n", format_bytes(estimate.total()),
-             limit ? fmt::format(", {} available ({})", format_bytes(limit->bytes), limit->source)
-                   : "");
+  fmt::print(
+      "memory estimated before building: {} at the peak{}\n", format_bytes(estimate.total()),
+      limit ? fmt::format(", {} available ({})", format_bytes(limit->bytes), limit->source) : "");
   const std::int64_t trial =
       std::min<std::int64_t>(20, std::max<std::int64_t>(scenario.total_steps(), 1));
   const auto start = std::chrono::steady_clock::now();

@@ -74,8 +74,8 @@ bool overwrite_in_place(const std::string& path, const std::string& content) {
     padded.resize(static_cast<std::size_t>(size) - 1, ' ');
     padded += '\n';
     ok = std::fseek(f, 0, SEEK_SET) == 0 &&
-         std::fwrite(padded.data(), 1, padded.size(), f) == padded.size() &&
-         std::fflush(f) == 0 && fsync(fileno(f)) == 0;
+         std::fwrite(padded.data(), 1, padded.size(), f) == padded.size() && std::fflush(f) == 0 &&
+         fsync(fileno(f)) == 0;
   }
   return std::fclose(f) == 0 && ok;
 }
@@ -89,8 +89,8 @@ void write_manifest(const std::string& path, const Manifest& m) {
     write_file_atomically(path, json);
   } catch (const RunError& e) {
     if (m.status == "running" || !overwrite_in_place(path, json)) throw;
-    throw RunError(fmt::format("{} (the status was written over the first manifest instead)",
-                               e.what()));
+    throw RunError(
+        fmt::format("{} (the status was written over the first manifest instead)", e.what()));
   }
 }
 

@@ -66,14 +66,19 @@ double parse_size(const std::string& text) {
   if (!suffix.empty() && (suffix.back() == 'B' || suffix.back() == 'b')) suffix.pop_back();
   if (!suffix.empty() && (suffix.back() == 'i')) suffix.pop_back();
   double unit = 0.0;
-  if (suffix.empty()) unit = 1.0;
-  else if (suffix == "K" || suffix == "k") unit = 1024.0;
-  else if (suffix == "M" || suffix == "m") unit = 1024.0 * 1024.0;
-  else if (suffix == "G" || suffix == "g") unit = 1024.0 * 1024.0 * 1024.0;
-  else if (suffix == "T" || suffix == "t") unit = 1024.0 * 1024.0 * 1024.0 * 1024.0;
+  if (suffix.empty())
+    unit = 1.0;
+  else if (suffix == "K" || suffix == "k")
+    unit = 1024.0;
+  else if (suffix == "M" || suffix == "m")
+    unit = 1024.0 * 1024.0;
+  else if (suffix == "G" || suffix == "g")
+    unit = 1024.0 * 1024.0 * 1024.0;
+  else if (suffix == "T" || suffix == "t")
+    unit = 1024.0 * 1024.0 * 1024.0 * 1024.0;
   if (used == 0 || unit == 0.0 || !(value > 0.0) || !std::isfinite(value))
-    throw InputError(fmt::format("--max-memory '{}': expected a size such as 4G, 512M or 1e9",
-                                 text));
+    throw InputError(
+        fmt::format("--max-memory '{}': expected a size such as 4G, 512M or 1e9", text));
   return value * unit;
 }
 
@@ -161,14 +166,14 @@ MemoryEstimate estimate_memory(const Scenario& scenario) {
     if (volume > 0.0 && std::isfinite(volume) && std::isfinite(n))
       densest = std::max(densest, n / volume);
     out.particles += n;
-    bodies.push_back({fmt::format("body '{}' (about {} particles)", body.name, count_text(n)), n,
-                      body.lattice->origin.table.line > 0 ? body.lattice->origin.table
-                                                          : body.origin.table});
+    bodies.push_back(
+        {fmt::format("body '{}' (about {} particles)", body.name, count_text(n)), n,
+         body.lattice->origin.table.line > 0 ? body.lattice->origin.table : body.origin.table});
   }
   // Per particle: x, v, f, x at the last build, the last good x and v, the whole-step velocity
   // scratch (D doubles each), pe, the virial, species, group, id, cell-grid indices.
   constexpr double kPerParticle =
-      8.0 * (7 * D + 1 + kSymComponents<D>) + 4 * 2 + 8 + 4 * 2 + 8 + 4 * 2;
+      8.0 * (7 * D + 1 + kSymComponents<D>)+4 * 2 + 8 + 4 * 2 + 8 + 4 * 2;
   double ghosts = 0.0;
   for (int d = 0; d < D; ++d)
     if (scenario.box.boundary[d] == "periodic") ghosts += 2.0 * range / lengths[d];
@@ -230,8 +235,8 @@ void require_memory(const MemoryEstimate& estimate, const std::optional<MemoryLi
   std::string parts;
   for (const MemoryItem& item : estimate.items)
     if (item.bytes >= 0.01 * total || !std::isfinite(item.bytes))
-      parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", item.what,
-                           format_bytes(item.bytes));
+      parts +=
+          fmt::format("{}{} {}", parts.empty() ? "" : ", ", item.what, format_bytes(item.bytes));
   throw InputError(
       fmt::format("the run needs about {} of memory ({}), more than the {} available ({})",
                   format_bytes(total), parts, format_bytes(limit->bytes), limit->source),

@@ -89,8 +89,8 @@ void write_spread(const std::string& value_dir, int replicas, const std::string&
 [[nodiscard]] std::string csv_text(const std::vector<ConvergenceRow>& rows) {
   std::string out = "from,to,x,field,cells,l1,l2,linf\n";
   for (const ConvergenceRow& r : rows)
-    out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_field(r.from), csv_field(r.to), r.x, r.field,
-                       r.cells, r.l1, r.l2, r.linf);
+    out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_field(r.from), csv_field(r.to), r.x,
+                       r.field, r.cells, r.l1, r.l2, r.linf);
   return out;
 }
 

@@ -163,7 +163,7 @@ void Simulation<D>::run(std::int64_t steps) {
     if (thermostat_every_ > 0 && system_.step % thermostat_every_ == 0)
       rescale_velocities(system_, thermostat_temperature_, thermostat_groups_);
     if (neighbors_.update_if_needed(system_))  // Verlet list with skin; ghosts follow
-      last_good_.take(system_);                 // positions just checked finite
+      last_good_.take(system_);                // positions just checked finite
     const Due due = due_at(system_.step);
     forces_.compute(system_, neighbors_, due.state);  // F(n+1); energies if observed
     if (langevin_damping_ > 0.0)

@@ -51,9 +51,10 @@ class Reader {
  private:
   void need(std::uint64_t n, std::string_view what) const {
     if (n > bytes_.size() - at_)
-      throw CheckpointError(fmt::format("checkpoint {}: {} at byte {} runs past the end of the "
-                                        "content ({} bytes): the file is malformed",
-                                        source_, what, at_, bytes_.size()));
+      throw CheckpointError(
+          fmt::format("checkpoint {}: {} at byte {} runs past the end of the "
+                      "content ({} bytes): the file is malformed",
+                      source_, what, at_, bytes_.size()));
   }
   std::string_view bytes_;
   const std::string& source_;
@@ -108,20 +109,21 @@ Checkpoint decode_checkpoint(std::string_view bytes, const std::string& source,
   // In the order that makes each message true: what the file is, which format, whether it is
   // whole, whether it is intact, and only then what it holds.
   if (bytes.size() < kHeaderSize && kMagic.starts_with(bytes.substr(0, kMagic.size())))
-    throw CheckpointError(fmt::format("checkpoint {} is truncated: {} bytes, shorter than its "
-                                      "header ({} bytes)",
-                                      source, bytes.size(), kHeaderSize));
-  if (bytes.size() < kMagic.size() || bytes.substr(0, kMagic.size()) != kMagic)
     throw CheckpointError(
-        fmt::format("{} is not a macromd checkpoint (it does not start with the magic bytes)",
-                    source));
+        fmt::format("checkpoint {} is truncated: {} bytes, shorter than its "
+                    "header ({} bytes)",
+                    source, bytes.size(), kHeaderSize));
+  if (bytes.size() < kMagic.size() || bytes.substr(0, kMagic.size()) != kMagic)
+    throw CheckpointError(fmt::format(
+        "{} is not a macromd checkpoint (it does not start with the magic bytes)", source));
   Reader header(bytes, source);
   (void)header.take(kMagic.size(), "the magic");
   const auto version = header.get<std::uint32_t>("the format version");
   if (version != kCheckpointVersion)
-    throw CheckpointError(fmt::format("checkpoint {} has format version {}; this macromd reads "
-                                      "version {}",
-                                      source, version, kCheckpointVersion));
+    throw CheckpointError(
+        fmt::format("checkpoint {} has format version {}; this macromd reads "
+                    "version {}",
+                    source, version, kCheckpointVersion));
   const auto dimension = header.get<std::uint32_t>("the dimension");
   const auto scenario_hash = header.get<std::uint64_t>("the scenario hash");
   const auto step = header.get<std::int64_t>("the step");
@@ -133,17 +135,19 @@ Checkpoint decode_checkpoint(std::string_view bytes, const std::string& source,
     throw CheckpointError(fmt::format("checkpoint {} has {} bytes after its end (at byte {})",
                                       source, bytes.size() - length, length));
   if (length < kHeaderSize + kChecksumSize)
-    throw CheckpointError(fmt::format("checkpoint {} states a length of {} bytes, shorter than "
-                                      "its header",
-                                      source, length));
+    throw CheckpointError(
+        fmt::format("checkpoint {} states a length of {} bytes, shorter than "
+                    "its header",
+                    source, length));
   const std::string_view content = bytes.substr(0, length - kChecksumSize);
   Reader tail(bytes.substr(length - kChecksumSize), source);
   const auto stored = tail.get<std::uint64_t>("the checksum");
   const std::uint64_t computed = checksum64(content);
   if (stored != computed)
-    throw CheckpointError(fmt::format("checkpoint {} is damaged: its xxHash64 is {:016x}, the "
-                                      "content's is {:016x}",
-                                      source, stored, computed));
+    throw CheckpointError(
+        fmt::format("checkpoint {} is damaged: its xxHash64 is {:016x}, the "
+                    "content's is {:016x}",
+                    source, stored, computed));
   if (dimension != 2 && dimension != 3)
     throw CheckpointError(fmt::format("checkpoint {} has dimension {}", source, dimension));
 
@@ -158,8 +162,8 @@ Checkpoint decode_checkpoint(std::string_view bytes, const std::string& source,
   for (std::uint32_t k = 0; k < count; ++k) {
     const auto name_length = r.get<std::uint32_t>(fmt::format("the name length of section {}", k));
     if (name_length == 0 || name_length > kMaxNameLength)
-      throw CheckpointError(fmt::format("checkpoint {}: section {} has a name of {} bytes", source,
-                                        k, name_length));
+      throw CheckpointError(
+          fmt::format("checkpoint {}: section {} has a name of {} bytes", source, k, name_length));
     CheckpointSection s;
     s.name = std::string(r.take(name_length, fmt::format("the name of section {}", k)));
     if (!names.insert(s.name).second)
@@ -177,9 +181,10 @@ Checkpoint decode_checkpoint(std::string_view bytes, const std::string& source,
     throw CheckpointError(fmt::format("checkpoint {} is of a {}D run; the scenario is {}D", source,
                                       c.dimension, *expected.dimension));
   if (expected.scenario_hash && *expected.scenario_hash != c.scenario_hash)
-    throw CheckpointError(fmt::format("checkpoint {} was written for another scenario (hash "
-                                      "{:016x}; this one's is {:016x})",
-                                      source, c.scenario_hash, *expected.scenario_hash));
+    throw CheckpointError(
+        fmt::format("checkpoint {} was written for another scenario (hash "
+                    "{:016x}; this one's is {:016x})",
+                    source, c.scenario_hash, *expected.scenario_hash));
   return c;
 }
 
@@ -208,8 +213,8 @@ void write_checkpoint_file(const std::string& path, const Checkpoint& checkpoint
   if (::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
-    throw RunError(fmt::format("cannot rename {} to {}: {}", temporary, path,
-                               std::strerror(error)));
+    throw RunError(
+        fmt::format("cannot rename {} to {}: {}", temporary, path, std::strerror(error)));
   }
   // The rename is durable only once the folder's entry is on disk.
   std::string folder = std::filesystem::path(path).parent_path().string();

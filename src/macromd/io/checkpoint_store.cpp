@@ -36,7 +36,8 @@ std::string CheckpointStore::write(const Checkpoint& checkpoint) {
   std::error_code ec;
   fs::create_directories(folder_, ec);
   if (ec)
-    throw RunError(fmt::format("cannot create the checkpoint folder {}: {}", folder_, ec.message()));
+    throw RunError(
+        fmt::format("cannot create the checkpoint folder {}: {}", folder_, ec.message()));
   const std::string path = (fs::path(folder_) / file_name(checkpoint.step)).string();
   write_checkpoint_file(path, checkpoint);
   const std::vector<std::string> all = files();
@@ -69,8 +70,7 @@ CheckpointStore::Found CheckpointStore::newest_valid(const CheckpointExpectation
       found.rejected.push_back(e.what());
     }
   }
-  if (found.rejected.empty())
-    throw CheckpointError(fmt::format("no checkpoint in {}", folder_));
+  if (found.rejected.empty()) throw CheckpointError(fmt::format("no checkpoint in {}", folder_));
   std::string reasons;
   for (const std::string& r : found.rejected) reasons += "\n  " + r;
   throw CheckpointError(fmt::format("no usable checkpoint in {}:{}", folder_, reasons));

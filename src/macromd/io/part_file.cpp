@@ -1,7 +1,6 @@
 #include "macromd/io/part_file.hpp"
 
 #include <fmt/format.h>
-
 #include <stdio_ext.h>
 #include <unistd.h>
 

@@ -1,7 +1,6 @@
 #include "macromd/io/thermo_log.hpp"
 
 #include <fmt/format.h>
-
 #include <stdio_ext.h>
 #include <unistd.h>
 
@@ -129,8 +128,8 @@ void ThermoLog<D>::finish(const System<D>&) {
   std::error_code ec;
   std::filesystem::rename(csv_path_ + ".part", csv_path_, ec);
   if (ec)
-    throw RunError(fmt::format("cannot rename {}.part to {}: {}", csv_path_, csv_path_,
-                               ec.message()));
+    throw RunError(
+        fmt::format("cannot rename {}.part to {}: {}", csv_path_, csv_path_, ec.message()));
 }
 
 template class ThermoLog<2>;

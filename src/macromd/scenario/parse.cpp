@@ -3,7 +3,6 @@
 // box, species, pairs and stages, bodies (they name species), external fields (they name
 // species and bodies), output.
 #include "macromd/scenario/parse.hpp"
-#include "macromd/scenario/step_limit.hpp"
 
 #include <fmt/format.h>
 
@@ -19,6 +18,7 @@
 #include <utility>
 
 #include "macromd/scenario/overrides.hpp"
+#include "macromd/scenario/step_limit.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 #include "macromd/scenario/toml_text.hpp"
