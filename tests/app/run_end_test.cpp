@@ -297,30 +297,33 @@ TEST(RunEnd, ReadOnlyFolderIsAnErrorNamingItAndKeepsWhatIsThere) {
   EXPECT_EQ(manifest_of(run)["status"], "completed");
 }
 
-// Two particles almost on top of each other with a large timestep blow apart: exit 3, status
-// "unstable", and the last state that was finite written beside the message.
+// A slab pulled down by a gravity far too strong for the timestep: after a dozen steps one step
+// moves its particles further than the neighbour list can follow. Exit 3, status "unstable",
+// and the last state that was finite written beside the message.
 TEST(RunEnd, UnstableRunExitsThreeAndLeavesItsLastFiniteState) {
   testing::TempDir dir("macromd_unstable");
-  const fs::path scenario = dir.path() / "blow.toml";
+  const fs::path scenario = dir.path() / "fall.toml";
   std::ofstream(scenario) << R"([simulation]
 dimension = 2
-timestep = 0.02
-allow_close_start = true
 
 [[stage]]
 steps = 2000
 
 [box]
-hi = [20.0, 20.0]
+hi = [20.16, 20.0]
+boundary = ["periodic", "reflecting"]
 
 [[species]]
 name = "a"
 
 [[body]]
-name = "pair"
+name = "slab"
 species = "a"
-shape = { type = "rectangle", lo = [9.5, 9.5], hi = [10.4, 10.4] }
-lattice = { type = "square", spacing = 0.45 }
+shape = { type = "rectangle", lo = [0, 10], hi = [20.16, 15] }
+lattice = { type = "hex", spacing = 1.12 }
+
+[[gravity]]
+g = [0, -400]
 )";
   const fs::path out = dir.path() / "run";
   const testing::Result r = testing::run_macromd(
