@@ -79,7 +79,7 @@ TEST(Guards, MemoryRefusalsSayTheEstimateAndWhatItIsMadeOf) {
       macromd(fmt::format("check '{}'", (kBad / "profile-of-1e12-bins.toml").string()));
   EXPECT_NE(profile.output.find("profile 'fine' (1e+12 bins)"), std::string::npos)
       << profile.output;
-  EXPECT_NE(profile.output.find(" PB"), std::string::npos) << profile.output;
+  EXPECT_NE(profile.output.find(" TB of memory"), std::string::npos) << profile.output;
 }
 
 TEST(Guards, MaxMemoryOverridesTheAvailableMemory) {

@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "macromd/app/manifest.hpp"
+#include "macromd/core/error.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
@@ -188,9 +190,9 @@ TEST(RunEnd, FileSizeLimitIsAnErrorNamingTheFile) {
   std::ofstream(scenario) << long_scenario(kTrajectory);
   const fs::path out = dir.path() / "run";
   // 256 blocks of 1 KiB: the trajectory (~8 kB a frame) passes it after a few dozen frames.
-  const testing::Result r = testing::run_macromd(
-      fmt::format("--version >/dev/null && ulimit -f 256 && OMP_NUM_THREADS=1 {} run --quiet '{}' --out '{}'",
-                  MACROMD_BINARY, scenario.string(), out.string()));
+  const testing::Result r = testing::run_macromd(fmt::format(
+      "--version >/dev/null && ulimit -f 256 && OMP_NUM_THREADS=1 {} run --quiet '{}' --out '{}'",
+      MACROMD_BINARY, scenario.string(), out.string()));
   expect_failed_write(r, out, "trajectory.extxyz", "File too large");
   EXPECT_LE(fs::file_size(out / "trajectory.extxyz.part"), 256u * 1024u);
 }
@@ -346,6 +348,34 @@ g = [0, -400]
   EXPECT_GT(f.n, 1u);
   for (const double x : pos->real) EXPECT_TRUE(std::isfinite(x));
   for (const double v : velo->real) EXPECT_TRUE(std::isfinite(v));
+}
+
+// When the atomic rewrite of the manifest is refused (here: its temporary name is taken by a
+// folder; on a full disk: no room for a new file), the last manifest is written over the first
+// in the room the first one reserved, and the failure is still reported.
+TEST(RunEnd, ManifestTellsItsStatusInPlaceWhenItCannotBeRewritten) {
+  testing::TempDir dir("macromd_manifest");
+  const std::string path = dir.file("manifest.json");
+  Manifest m;
+  m.name = "run";
+  write_manifest(path, m);
+  const auto reserved = fs::file_size(path);
+  fs::create_directory(path + ".tmp");
+  m.status = "failed";
+  m.error = "cannot write trajectory.extxyz: No space left on device";
+  m.exit_status = 1;
+  try {
+    write_manifest(path, m);
+    FAIL() << "the refused rewrite was not reported";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("written over the first manifest instead"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(fs::file_size(path), reserved);
+  const nlohmann::json j = manifest_of(dir.path());
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["error"], m.error);
 }
 
 }  // namespace

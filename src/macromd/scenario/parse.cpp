@@ -227,14 +227,15 @@ class Validator {
                         const Names& allowed, std::map<std::string, SourcePosition>& seen) const {
     const std::optional<std::string> written = r.string("name");
     const std::string name = written.value_or(fallback);
+    // Every other character is kept and quoted where a format needs it (CSV as RFC 4180); a
+    // line break or NUL would end a header line or a C string early in some reader. Checked
+    // before the table takes the name, so that the message is one line.
+    r.check(name.find_first_of(std::string_view("\n\r\0", 3)) == std::string::npos, "name",
+            "must not contain a line break or NUL");
     if (!name.empty()) r.rename(fmt::format("{} '{}'", kind, name));
     r.allow_only(allowed);
     if (fallback.empty()) r.require("name");
     r.check(!name.empty(), "name", "must not be empty");
-    // Every other character is kept and quoted where a format needs it (CSV as RFC 4180); a
-    // line break or NUL would end a header line or a C string early in some reader.
-    r.check(name.find_first_of(std::string_view("\n\r\0", 3)) == std::string::npos, "name",
-            "must not contain a line break or NUL");
     const auto [it, inserted] = seen.emplace(name, r.key_position("name"));
     if (!inserted) {
       r.fail("name", fmt::format("duplicate {} name '{}'", kind, name),
