@@ -10,6 +10,7 @@ option(MACROMD_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(MACROMD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MACROMD_TESTS "Build the test suite" ON)
 option(MACROMD_BENCH "Build the benchmarks" ON)
+option(MACROMD_FUZZ "Build only the libFuzzer targets (clang; preset fuzz, fuzz/)" OFF)
 
 # ccache, when installed, makes rebuilds after small edits (and of several checkouts) cheap.
 find_program(MACROMD_CCACHE ccache)
@@ -25,6 +26,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 # The HTTP server of `macromd view` (app/view/ is the only user).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# Checkpoint checksums (io/checkpoint_file.cpp).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MACROMD_NATIVE)
@@ -45,12 +48,17 @@ if(NOT MACROMD_GIT_COMMIT)
 endif()
 configure_file(src/macromd/version.hpp.in ${CMAKE_BINARY_DIR}/generated/macromd/version.hpp @ONLY)
 
+if(MACROMD_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 file(GLOB_RECURSE MACROMD_SOURCES CONFIGURE_DEPENDS src/macromd/*.cpp)
 list(FILTER MACROMD_SOURCES EXCLUDE REGEX "src/macromd/app/main\\.cpp$")
 add_library(macromd STATIC ${MACROMD_SOURCES})
 target_include_directories(macromd PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(macromd PUBLIC OpenMP::OpenMP_CXX fmt::fmt PkgConfig::CAIRO)
-target_link_libraries(macromd PRIVATE PkgConfig::HDF5)
+target_link_libraries(macromd PRIVATE PkgConfig::HDF5 PkgConfig::XXHASH)
 # Only app/view/ sees <httplib.h> and its defines (they change the library's class layout), so the
 # flags go on those files alone and the rest of the build is untouched by them.
 file(GLOB MACROMD_VIEW_SOURCES CONFIGURE_DEPENDS src/macromd/app/view/*.cpp)
@@ -63,6 +71,7 @@ target_link_libraries(macromd_cli PRIVATE macromd)
 
 if(MACROMD_TESTS)
   enable_testing()
+  add_subdirectory(fuzz)  # the replay builds of the fuzz targets, run by tests/fuzz
   add_subdirectory(tests)
 endif()
 # The page of `macromd view`, and its browser tests.
