@@ -1,5 +1,6 @@
 // End-to-end tests of the `macromd` command line through the real binary: every subcommand,
 // --set, --out, refusal to overwrite, exit statuses, and the resolved-scenario round trip.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -120,6 +121,20 @@ TEST_F(Cli, RunWritesACompleteRunDirectory) {
   for (const char* key :
        {"version", "git_commit", "command_line", "host", "start_time", "end_time", "wall_seconds"})
     EXPECT_TRUE(manifest.contains(key)) << key;
+  // Seconds per phase of the step, in the manifest and in the table printed at the end; their
+  // sum is the engine's share of the wall time, which is no more than the whole run's.
+  double phases = 0.0;
+  for (const char* phase :
+       {"integrate", "operations", "domain", "halo", "neighbor", "force", "observers"}) {
+    ASSERT_TRUE(manifest["timings"].contains(phase)) << phase;
+    const double seconds = manifest["timings"][phase].get<double>();
+    EXPECT_GE(seconds, 0.0) << phase;
+    phases += seconds;
+    EXPECT_NE(r.output.find(fmt::format("\n  {:<12} ", phase)), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(manifest["timings"].size(), 7u);
+  EXPECT_GT(manifest["timings"]["force"].get<double>(), 0.0);
+  EXPECT_LE(phases, manifest["wall_seconds"].get<double>() + 1.0);
 }
 
 TEST_F(Cli, QuietPrintsNothing) {

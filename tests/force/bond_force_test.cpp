@@ -51,7 +51,7 @@ std::size_t index_of(const System<D>& s, std::int64_t id) {
 // Forces, energies and virials of `forces` on `s`, after a neighbour-list build.
 template <int D>
 void compute(System<D>& s, const ForceField<D>& forces, NeighborList<D>& list) {
-  list.rebuild(s);
+  testing::rebuild(s, list);
   forces.compute(s, list, true);
 }
 

@@ -31,7 +31,7 @@ System<D> mixture(std::array<Boundary, D> boundary, int count, unsigned seed) {
 
 template <int D>
 void compute(System<D>& s, NeighborList<D>& list) {
-  list.rebuild(s);
+  testing::rebuild(s, list);
   lj_forces(s).compute(s, list, true);
 }
 

@@ -140,7 +140,7 @@ TEST(Explosion, EngineAppliesItOnceAtTheFirstStepAtOrAfterItsTime) {
   Simulation<2> sim(std::move(s), std::move(forces), EngineSettings{});  // dt = 0.005
   Explosion<2> e = blast(ExplosionMode::kThermal, Vec<2>{}, 80.0);
   e.time = 0.0123;  // between steps 2 and 3: applied at step 3
-  sim.add_explosion(e);
+  sim.add_operation(std::make_unique<Explosions<2>>(std::vector<Explosion<2>>{e}));
   auto log = std::make_unique<ThermoLog<2>>(1, "", nullptr);
   const ThermoLog<2>* thermo = log.get();
   sim.add_observer(std::move(log));

@@ -87,7 +87,7 @@ void check_all(std::array<Boundary, D> boundary, unsigned seed) {
   }
   const double skin = 0.4;
   NeighborList<D> list(2.5, skin);
-  list.rebuild(s);
+  testing::rebuild(s, list);
   const double range = 2.5 + skin;
   std::size_t listed = 0;
   for (std::size_t i = 0; i < s.particles.n_local(); ++i) {
@@ -119,13 +119,16 @@ TEST(NeighborList, RebuildsOnlyAfterHalfSkinDisplacement) {
   s.box = {{{0.0, 0.0}}, {{20.0, 20.0}}, {Boundary::kPeriodic, Boundary::kPeriodic}};
   s.pairs = PairTable({Species{"a"}}, 2.5);
   testing::add_random_particles(s, 100, 1.0, 3);
-  NeighborList<2> list(2.5, 0.4);
-  list.rebuild(s);
+  testing::NeighborPhases<2> phases(2.5, 0.4);
+  const NeighborList<2>& list = phases.list;
+  phases.rebuild(s);
   EXPECT_EQ(list.rebuilds(), 1);
   s.particles.x[0][5] += 0.19;  // less than skin / 2
-  EXPECT_FALSE(list.update_if_needed(s));
+  EXPECT_FALSE(list.stale(s));
+  EXPECT_FALSE(phases.update(s));
   s.particles.x[1][7] += 0.21;  // more than skin / 2
-  EXPECT_TRUE(list.update_if_needed(s));
+  EXPECT_TRUE(list.stale(s));
+  EXPECT_TRUE(phases.update(s));
   EXPECT_EQ(list.rebuilds(), 2);
 }
 
@@ -134,11 +137,11 @@ TEST(NeighborList, GhostsFollowTheirSourcesBetweenRebuilds) {
   s.box = {{{0.0, 0.0}}, {{10.0, 10.0}}, {Boundary::kPeriodic, Boundary::kPeriodic}};
   s.pairs = PairTable({Species{"a"}}, 2.5);
   s.particles.add(Vec<2>{{0.5, 0.5}}, Vec<2>{}, 0, 1);  // near a corner: 3 images
-  NeighborList<2> list(2.5, 0.4);
-  list.rebuild(s);
-  ASSERT_EQ(list.halo().size(), 3u);
+  testing::NeighborPhases<2> phases(2.5, 0.4);
+  phases.rebuild(s);
+  ASSERT_EQ(phases.halo.size(), 3u);
   s.particles.x[0][0] += 0.1;
-  list.update_if_needed(s);
+  EXPECT_FALSE(phases.update(s));
   for (std::size_t g = 0; g < 3; ++g) {
     const double gx = s.particles.x[0][1 + g];
     EXPECT_TRUE(std::abs(gx - 0.6) < 1e-12 || std::abs(gx - 10.6) < 1e-12) << gx;
@@ -151,14 +154,16 @@ TEST(BoundaryRules, OpenFaceRemovesAndCountsEscapedParticles) {
   s.pairs = PairTable({Species{"a"}}, 2.5);
   s.particles.add(Vec<2>{{5.0, 5.0}}, Vec<2>{}, 0, 1);
   s.particles.add(Vec<2>{{9.9, 5.0}}, Vec<2>{}, 0, 2);
-  NeighborList<2> list(2.5, 0.3);
-  list.rebuild(s);
-  s.particles.x[0][1] = 10.05;  // particle 2 leaves through x = hi
-  EXPECT_TRUE(list.update_if_needed(s));
+  testing::NeighborPhases<2> phases(2.5, 0.3);
+  phases.rebuild(s);
+  s.particles.x[0][1] = 10.05;         // particle 2 leaves through x = hi
+  EXPECT_FALSE(phases.list.stale(s));  // it moved less than skin / 2: the domain sees it
+  EXPECT_TRUE(phases.domain.needs_update(s));
+  EXPECT_TRUE(phases.update(s));
   EXPECT_EQ(s.particles.n_local(), 1u);
   EXPECT_EQ(s.particles.id[0], 1);
   EXPECT_EQ(s.lost, 1);
-  EXPECT_EQ(list.last_removed(), 1);
+  EXPECT_EQ(phases.domain.last_removed(), 1);
 }
 
 TEST(BoundaryRules, WrapPeriodicMapsIntoHalfOpenInterval) {

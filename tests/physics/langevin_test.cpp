@@ -2,6 +2,8 @@
 // target temperature; an ideal gas relaxes as T(t) = T + (T0 - T) exp(-2 t / tau_d) and settles
 // at T; and the random forces, keyed by (seed, id, step), give bitwise-identical runs on 1 and
 // 2 threads.
+#include "macromd/integrate/langevin.hpp"
+
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -15,6 +17,11 @@
 
 namespace macromd {
 namespace {
+
+std::unique_ptr<StepOperation<2>> langevin(double temperature, double damping) {
+  return std::make_unique<LangevinThermostat<2>>(
+      std::vector<LangevinSettings>{{temperature, damping}});
+}
 
 double mean_temperature(const std::vector<Thermo<2>>& rows, std::int64_t from_step) {
   double sum = 0.0;
@@ -40,7 +47,7 @@ TEST(Langevin, LennardJonesLiquidOfTenThousandReachesTheTargetTemperature) {
   const ThermoLog<2>* thermo = log.get();
   sim.add_observer(std::move(log));
   const double target = 0.6;
-  sim.set_langevin(target, 0.5);
+  sim.add_operation(langevin(target, 0.5));
   sim.setup();
   sim.run(1200);  // 6 tau, 12 damping times
   const double mean = mean_temperature(thermo->history(), 600);
@@ -72,7 +79,7 @@ TEST(Langevin, IdealGasRelaxesWithTheDampingTimeToTheTargetTemperature) {
   const ThermoLog<2>* thermo = log.get();
   sim.add_observer(std::move(log));
   const double target = 0.5, damping = 1.0;
-  sim.set_langevin(target, damping);
+  sim.add_operation(langevin(target, damping));
   sim.setup();
   sim.run(1200);  // 6 tau
   const auto& rows = thermo->history();
@@ -106,7 +113,7 @@ State langevin_run(int threads) {
   auto log = std::make_unique<ThermoLog<2>>(10, "", nullptr);
   const ThermoLog<2>* thermo = log.get();
   sim.add_observer(std::move(log));
-  sim.set_langevin(1.2, 0.3);
+  sim.add_operation(langevin(1.2, 0.3));
   sim.setup();
   sim.run(200);
   State out;

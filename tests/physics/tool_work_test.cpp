@@ -10,6 +10,7 @@
 #include "macromd/engine/build_model.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/scenario/parse.hpp"
+#include "macromd/setup/step_operations.hpp"
 
 namespace macromd {
 namespace {
@@ -71,7 +72,7 @@ PressRun run_press(double dt, std::int64_t steps) {
     out.start[p0.id[i]] = p0.position(i);
     out.group[p0.id[i]] = p0.group[i];
   }
-  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
+  Simulation<2> sim = make_simulation(std::move(model), s);  // with the tools' books
   auto log = std::make_unique<ThermoLog<2>>(steps / 20, "", nullptr);
   const ThermoLog<2>* thermo = log.get();
   sim.add_observer(std::move(log));
@@ -152,11 +153,10 @@ lattice = { type = "random", density = 0.7, min_distance = 0.9 }
 )",
                               "thermostat.toml", std::filesystem::temp_directory_path().string());
   Model<2> model = build_model<2>(s);
-  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
+  Simulation<2> sim = make_simulation(std::move(model), s);  // the stage's thermostat
   auto log = std::make_unique<ThermoLog<2>>(50, "", nullptr);
   const ThermoLog<2>* thermo = log.get();
   sim.add_observer(std::move(log));
-  sim.set_thermostat(0.45, 5);
   sim.setup();
   sim.run(3000);
   double mean = 0.0;
@@ -201,8 +201,7 @@ lattice = { type = "hex", spacing = 1.12 }
 )",
                               "bodies.toml", std::filesystem::temp_directory_path().string());
   Model<2> model = build_model<2>(s);
-  Simulation<2> sim(std::move(model.system), std::move(model.forces), model.settings);
-  sim.set_thermostat(0.3, 5, thermostat_groups(sim.system(), s.stages[0]));
+  Simulation<2> sim = make_simulation(std::move(model), s);  // the stage's thermostat
   sim.setup();
   sim.run(200);
   const auto v = sim.whole_step_velocities();

@@ -6,6 +6,8 @@
 #include <random>
 
 #include "macromd/core/system.hpp"
+#include "macromd/domain/domain.hpp"
+#include "macromd/domain/periodic_halo.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/lennard_jones.hpp"
 #include "macromd/force/pair_force.hpp"
@@ -44,6 +46,39 @@ void add_random_particles(System<D>& system, int count, double min_distance, uns
     system.particles.add(r, v, placed % n_species, id++);
     ++placed;
   }
+}
+
+// The phases of a neighbour-list rebuild as the engine runs them (domain, halo, list), for tests
+// of the list or of a force term without an engine.
+template <int D>
+struct NeighborPhases {
+  NeighborPhases(double cutoff, double skin) : domain(cutoff + skin), list(cutoff, skin) {}
+  void rebuild(System<D>& s) {
+    domain.update(s);
+    halo.build(s.particles, s.box, list.cutoff() + list.skin());
+    list.build(s);
+  }
+  // As the engine's step: a rebuild when the list is stale or a particle escaped, else the
+  // ghosts follow their sources. Returns whether it rebuilt.
+  bool update(System<D>& s) {
+    if (list.stale(s) || domain.needs_update(s)) {
+      rebuild(s);
+      return true;
+    }
+    halo.update(s.particles);
+    return false;
+  }
+  Domain<D> domain;
+  PeriodicHalo<D> halo;
+  NeighborList<D> list;
+};
+
+// One rebuild of `list` (its ghosts are not kept for later steps).
+template <int D>
+void rebuild(System<D>& s, NeighborList<D>& list) {
+  Domain<D>(list.cutoff() + list.skin()).update(s);
+  PeriodicHalo<D>().build(s.particles, s.box, list.cutoff() + list.skin());
+  list.build(s);
 }
 
 template <int D>

@@ -60,6 +60,45 @@ void DamageTracker<D>::update(const System<D>& system) {
   if (count_fragments_) fragments_ = count_fragments(contacts_);
 }
 
+template <int D>
+void DamageTracker<D>::write_state(StateWriter& out) const {
+  out.tag("damage");
+  out.put(step_);
+  out.put(recorded_);
+  // Rows in id order, so that the bytes do not depend on the hash map's order.
+  std::vector<std::pair<std::int64_t, std::size_t>> rows(initial_row_.begin(), initial_row_.end());
+  std::sort(rows.begin(), rows.end());
+  out.put<std::uint64_t>(rows.size());
+  for (const auto& [id, row] : rows) {
+    out.put(id);
+    out.put<std::uint64_t>(initial_start_[row + 1] - initial_start_[row]);
+    for (std::size_t k = initial_start_[row]; k < initial_start_[row + 1]; ++k)
+      out.put(initial_ids_[k]);
+  }
+}
+
+template <int D>
+void DamageTracker<D>::read_state(StateReader& in) {
+  in.expect("damage");
+  step_ = in.get<std::int64_t>();
+  recorded_ = in.get<bool>();
+  initial_row_.clear();
+  initial_start_.assign(1, 0);
+  initial_ids_.clear();
+  const auto n = in.get<std::uint64_t>();
+  for (std::uint64_t r = 0; r < n; ++r) {
+    const auto id = in.get<std::int64_t>();
+    const auto count = in.get<std::uint64_t>();
+    initial_row_.emplace(id, initial_start_.size() - 1);
+    for (std::uint64_t k = 0; k < count; ++k) initial_ids_.push_back(in.get<std::int64_t>());
+    initial_start_.push_back(initial_ids_.size());
+  }
+  contacts_ = {};
+  coordination_.clear();
+  damage_.clear();
+  fragments_ = {};
+}
+
 template class DamageTracker<2>;
 template class DamageTracker<3>;
 

@@ -16,6 +16,7 @@
 
 #include "macromd/analysis/contacts.hpp"
 #include "macromd/analysis/fragments.hpp"
+#include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 
 namespace macromd {
@@ -39,6 +40,11 @@ class DamageTracker {
   [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
   [[nodiscard]] const FragmentCount& fragments() const { return fragments_; }
   [[nodiscard]] const ContactList& contacts() const { return contacts_; }
+
+  // The initial contacts (what the run remembers), for checkpoints. The values of the last
+  // update are not saved: the next update makes them anew.
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
 
  private:
   double factor_;

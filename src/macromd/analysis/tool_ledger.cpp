@@ -1,5 +1,7 @@
 #include "macromd/analysis/tool_ledger.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace macromd {
@@ -18,13 +20,13 @@ void ToolLedger<D>::open(const System<D>& system) {
   }
   members_.assign(accounts_.size(), {});
   step_velocity_.assign(accounts_.size(), Vec<D>{});
-  members_at_rebuild_ = -1;
+  members_valid_ = false;
 }
 
 template <int D>
-void ToolLedger<D>::refresh_members(const System<D>& system, std::int64_t rebuilds) {
+void ToolLedger<D>::refresh_members(const System<D>& system) {
   const auto& p = system.particles;
-  if (rebuilds == members_at_rebuild_ && p.n_local() == members_for_n_) return;
+  if (members_valid_ && p.layout_epoch() == members_epoch_) return;
   std::vector<int> account_of(system.groups.size(), -1);
   for (std::size_t a = 0; a < accounts_.size(); ++a) {
     account_of[accounts_[a].group] = static_cast<int>(a);
@@ -33,8 +35,8 @@ void ToolLedger<D>::refresh_members(const System<D>& system, std::int64_t rebuil
   for (std::size_t i = 0; i < p.n_local(); ++i)
     if (const int a = account_of[p.group[i]]; a >= 0)
       members_[a].push_back(static_cast<std::uint32_t>(i));
-  members_at_rebuild_ = rebuilds;
-  members_for_n_ = p.n_local();
+  members_epoch_ = p.layout_epoch();
+  members_valid_ = true;
 }
 
 template <int D>
@@ -53,8 +55,8 @@ Vec<D> ToolLedger<D>::force_on(const System<D>& system, std::size_t account, boo
 }
 
 template <int D>
-void ToolLedger<D>::start(const System<D>& system, std::int64_t rebuilds) {
-  refresh_members(system, rebuilds);
+void ToolLedger<D>::start(const System<D>& system) {
+  refresh_members(system);
   for (std::size_t a = 0; a < accounts_.size(); ++a) {
     bool touched = false;
     accounts_[a].force = force_on(system, a, &touched);
@@ -71,8 +73,8 @@ void ToolLedger<D>::before_step(const System<D>& system) {
 }
 
 template <int D>
-void ToolLedger<D>::after_forces(const System<D>& system, double dt, std::int64_t rebuilds) {
-  refresh_members(system, rebuilds);
+void ToolLedger<D>::after_forces(const System<D>& system, double dt) {
+  refresh_members(system);
   for (std::size_t a = 0; a < accounts_.size(); ++a) {
     ToolAccount<D>& acc = accounts_[a];
     bool touched = false;
@@ -86,6 +88,44 @@ void ToolLedger<D>::after_forces(const System<D>& system, double dt, std::int64_
     }
     acc.force = force;
     acc.in_contact = acc.in_contact || touched;
+  }
+}
+
+template <int D>
+void ToolLedger<D>::write_state(StateWriter& out) const {
+  out.tag("tool_ledger");
+  out.put<std::uint64_t>(accounts_.size());
+  for (std::size_t a = 0; a < accounts_.size(); ++a) {
+    const ToolAccount<D>& acc = accounts_[a];
+    out.put_string(acc.name);
+    out.put(acc.force);
+    out.put(acc.work);
+    out.put(acc.travel);
+    out.put(acc.penetration);
+    out.put(acc.in_contact);
+    out.put(step_velocity_[a]);
+  }
+}
+
+template <int D>
+void ToolLedger<D>::read_state(StateReader& in) {
+  in.expect("tool_ledger");
+  const auto n = in.get<std::uint64_t>();
+  if (n != accounts_.size())
+    throw RunError(fmt::format("cannot read the saved state: {} tool accounts saved, {} here", n,
+                               accounts_.size()));
+  for (std::size_t a = 0; a < accounts_.size(); ++a) {
+    ToolAccount<D>& acc = accounts_[a];
+    const std::string name = in.get_string();
+    if (name != acc.name)
+      throw RunError(fmt::format(
+          "cannot read the saved state: tool account '{}' saved where '{}' is", name, acc.name));
+    acc.force = in.get<Vec<D>>();
+    acc.work = in.get<double>();
+    acc.travel = in.get<double>();
+    acc.penetration = in.get<double>();
+    acc.in_contact = in.get<bool>();
+    step_velocity_[a] = in.get<Vec<D>>();
   }
 }
 

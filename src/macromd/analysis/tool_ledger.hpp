@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 
 namespace macromd {
@@ -43,24 +44,29 @@ class ToolLedger {
 
   // Records each tool's velocity for the step about to be taken (before the drift).
   void before_step(const System<D>& system);
-  // After F(n+1) is known: new forces, and the step's work and travel. `rebuilds` tells when
-  // the particle order changed.
-  void after_forces(const System<D>& system, double dt, std::int64_t rebuilds);
+  // After F(n+1) is known: new forces, and the step's work and travel.
+  void after_forces(const System<D>& system, double dt);
   // Forces at the start, before any step.
-  void start(const System<D>& system, std::int64_t rebuilds);
+  void start(const System<D>& system);
 
   [[nodiscard]] const std::vector<ToolAccount<D>>& accounts() const { return accounts_; }
 
+  // The books (accounts and the velocities of the step being taken), for checkpoints; reading
+  // requires the ledger to have been opened on the same groups.
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
+
  private:
-  void refresh_members(const System<D>& system, std::int64_t rebuilds);
+  // Members by index, made anew when the sort epoch changed (Particles::layout_epoch).
+  void refresh_members(const System<D>& system);
   // Total force on an account's particles; `touched` says whether it exceeds round-off.
   [[nodiscard]] Vec<D> force_on(const System<D>& system, std::size_t account, bool* touched) const;
 
   std::vector<ToolAccount<D>> accounts_;
   std::vector<std::vector<std::uint32_t>> members_;  // particle indices per account
   std::vector<Vec<D>> step_velocity_;
-  std::int64_t members_at_rebuild_ = -1;
-  std::size_t members_for_n_ = 0;
+  std::uint64_t members_epoch_ = 0;
+  bool members_valid_ = false;
 };
 
 }  // namespace macromd

@@ -12,6 +12,7 @@
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/engine/build_model.hpp"
 #include "macromd/engine/scenario_units.hpp"
+#include "macromd/setup/step_operations.hpp"
 
 namespace macromd {
 namespace {
@@ -74,27 +75,25 @@ int check_scenario(const Scenario& scenario) {
       fmt::print("  {:<12} {:<12} {:>10.6g} {:>10.6g} {:>10.6g}\n", pairs.species()[a].name,
                  pairs.species()[b].name, pairs(a, b).epsilon, pairs(a, b).sigma,
                  pairs(a, b).cutoff);
-  fmt::print("stages:\n");
-  for (const StageSection& s : scenario.stages)
-    fmt::print("  {:<20} {:>10} steps ({:.6g} tau){}{}\n", s.name, s.steps,
-               s.steps * scenario.simulation.timestep, s.tools_move ? "" : ", tools held",
-               s.thermostat_every > 0 ? fmt::format(", thermostat T = {} every {}",
-                                                    s.thermostat_temperature, s.thermostat_every)
-               : s.thermostat_type == "langevin"
-                   ? fmt::format(", Langevin T = {} damping {}", s.thermostat_temperature,
-                                 s.thermostat_damping)
-                   : "");
 
-  Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
-  for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
+  Simulation<D> sim = make_simulation(std::move(model), scenario);
+  // Each stage as its step operations describe their settings in it.
+  fmt::print("stages:\n");
+  for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
+    const StageSection& s = scenario.stages[k];
+    std::string settings;
+    for (const auto& op : sim.operations()) settings += op->describe_stage(k);
+    fmt::print("  {:<20} {:>10} steps ({:.6g} tau){}\n", s.name, s.steps,
+               s.steps * scenario.simulation.timestep, settings);
+  }
   prepare_from_scenario(sim, scenario);
-  enable_damage_tracking(sim, scenario);
   const std::size_t bytes = engine_bytes(sim);
   fmt::print("memory: {:.1f} MB in the engine ({} ghosts, {} neighbour slots per particle)\n",
              bytes / 1e6, sim.system().particles.n_ghost(), sim.neighbors().stride());
   const std::int64_t trial =
       std::min<std::int64_t>(20, std::max<std::int64_t>(scenario.total_steps(), 1));
   const auto start = std::chrono::steady_clock::now();
+  sim.begin_stage(0);  // the trial runs with the first stage's settings
   sim.run(trial);
   const double per_step =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / trial;

@@ -51,6 +51,11 @@ std::string manifest_json(const Manifest& m) {
                   {"mass_density_kg_per_m3", u.mass_density()}};
     if (u.dimension == 2) j["units"]["thickness_m"] = u.thickness;
   }
+  if (!m.timings.empty()) {
+    nlohmann::ordered_json t = nlohmann::ordered_json::object();
+    for (const auto& [phase, seconds] : m.timings) t[phase] = seconds;
+    j["timings"] = t;
+  }
   return j.dump(2) + "\n";
 }
 

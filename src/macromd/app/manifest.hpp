@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "macromd/core/units.hpp"
 
@@ -30,6 +32,9 @@ struct Manifest {
   std::string error;
   int exit_status = 0;
   std::optional<UnitSystem> units;  // the scenario's [units], written as "units" when set
+  // Wall-clock seconds per phase of the step (engine/phase_timers.hpp), written as "timings"
+  // when the run has ended.
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);

@@ -31,25 +31,4 @@ void validate_outputs(const Scenario& scenario) {
   }
 }
 
-template <int D>
-void enable_damage_tracking(Simulation<D>& sim, const Scenario& scenario) {
-  const OutputSection& out = scenario.output;
-  bool wanted = out.fragments;
-  for (const OutputSpec& spec : out.trajectories)
-    wanted = wanted || needs_contacts(parse_trajectory_columns(spec.columns, spec.origin));
-  for (const OutputSpec& spec : out.images)
-    wanted = wanted || (!spec.columns.empty() && (spec.columns.front() == "coordination" ||
-                                                  spec.columns.front() == "damage"));
-  if (!wanted) return;
-  try {
-    sim.track_damage(out.contact_distance, out.fragments);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("output.contact_distance: {}", e.what()),
-                     out.origin.of("contact_distance"), e.hint());
-  }
-}
-
-template void enable_damage_tracking<2>(Simulation<2>&, const Scenario&);
-template void enable_damage_tracking<3>(Simulation<3>&, const Scenario&);
-
 }  // namespace macromd

@@ -9,10 +9,4 @@ namespace macromd {
 
 void validate_outputs(const Scenario& scenario);
 
-// Switches on the engine's contact analysis when an output needs it (a trajectory column
-// coordination or damage, or [output] fragments); a contact distance the box cannot hold is an
-// InputError at output.contact_distance.
-template <int D>
-void enable_damage_tracking(Simulation<D>& sim, const Scenario& scenario);
-
 }  // namespace macromd

@@ -22,20 +22,31 @@
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/render/snapshot_observer.hpp"
+#include "macromd/setup/step_operations.hpp"
 
 namespace macromd {
 namespace {
+
+// Seconds per phase of the step and their share of the timed total (also in manifest.json).
+std::string phase_table(const PhaseTimers& timers) {
+  const double total = timers.total();
+  std::string table = fmt::format("  {:<12} {:>10} {:>7}\n", "phase", "seconds", "share");
+  for (int k = 0; k < kPhaseCount; ++k) {
+    const double s = timers.seconds(static_cast<Phase>(k));
+    table += fmt::format("  {:<12} {:>10.3f} {:>6.1f}%\n", kPhaseName[k], s,
+                         total > 0 ? 100.0 * s / total : 0.0);
+  }
+  return table;
+}
 
 template <int D>
 int run_scenario(const Scenario& scenario, const RunOptions& options) {
   validate_outputs(scenario);
   Model<D> model = build_model<D>(scenario);
   const std::size_t particles = model.system.particles.n_local();
-  Simulation<D> sim(std::move(model.system), std::move(model.forces), model.settings);
-  for (Explosion<D>& e : model.explosions) sim.add_explosion(std::move(e));
-  prepare_from_scenario(sim,
-                        scenario);  // the last input checks: nothing is written before they pass
-  enable_damage_tracking(sim, scenario);
+  Simulation<D> sim = make_simulation(std::move(model), scenario);
+  // The last input checks: nothing is written before they pass.
+  prepare_from_scenario(sim, scenario);
   const std::optional<UnitsReport> units = scenario_units(scenario);
   const double tau_si = units ? units->units.time() : 0.0;
 
@@ -105,13 +116,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   int status = 0;
   try {
     sim.setup();
-    for (const StageSection& stage : scenario.stages) {
-      sim.set_tools_move(stage.tools_move);
-      sim.set_thermostat(stage.thermostat_temperature, stage.thermostat_every,
-                         thermostat_groups(sim.system(), stage));
-      sim.set_langevin(stage.thermostat_temperature,
-                       stage.thermostat_type == "langevin" ? stage.thermostat_damping : 0.0);
-      sim.run(stage.steps);
+    for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
+      sim.begin_stage(k);  // each step operation takes its settings of the stage
+      sim.run(scenario.stages[k].steps);
     }
     sim.finish();
     manifest.status = "completed";
@@ -131,6 +138,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   manifest.neighbor_rebuilds = sim.neighbors().rebuilds();
   manifest.lost = sim.system().lost;
   manifest.exit_status = status;
+  for (int k = 0; k < kPhaseCount; ++k)
+    manifest.timings.emplace_back(kPhaseName[k], sim.timings().seconds(static_cast<Phase>(k)));
   write_manifest(in_dir("manifest.json"), manifest);
   if (status != 0) {
     std::cerr << "error: " << manifest.error << "\n"
@@ -144,6 +153,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
         "{} particles lost\n",
         manifest.steps, seconds, manifest.atom_steps_per_second, manifest.neighbor_rebuilds,
         manifest.lost);
+  if (!options.quiet) fmt::print("{}", phase_table(sim.timings()));
   return 0;
 }
 

@@ -1,9 +1,13 @@
 #include "macromd/core/particles.hpp"
 
+#include <atomic>
 #include <cassert>
 
 namespace macromd {
 namespace {
+
+// The last sort epoch handed out, process-wide (Particles::layout_epoch).
+std::atomic<std::uint64_t> last_epoch{0};
 
 template <typename T>
 void permute_column(std::vector<T>& column, std::span<const std::uint32_t> order) {
@@ -35,6 +39,7 @@ void Particles<D>::add(const Vec<D>& r, const Vec<D>& u, int species_index, std:
   group.push_back(group_index);
   ++n_local_;
   resize_owned_columns();
+  new_layout();
 }
 
 template <int D>
@@ -46,6 +51,7 @@ void Particles<D>::clear_ghosts() {
   species.resize(n_local_);
   id.resize(n_local_);
   group.resize(n_local_);
+  new_layout();
 }
 
 template <int D>
@@ -57,6 +63,7 @@ void Particles<D>::add_ghost(std::size_t source, const Vec<D>& shift) {
   species.push_back(species[source]);
   id.push_back(id[source]);
   group.push_back(group[source]);
+  new_layout();
 }
 
 template <int D>
@@ -68,6 +75,7 @@ void Particles<D>::add_far_ghost(const Vec<D>& r) {
   species.push_back(0);
   id.push_back(-1);
   group.push_back(0);
+  new_layout();
 }
 
 template <int D>
@@ -80,6 +88,7 @@ void Particles<D>::permute(std::span<const std::uint32_t> order) {
   permute_column(species, order);
   permute_column(id, order);
   permute_column(group, order);
+  new_layout();
 }
 
 template <int D>
@@ -94,6 +103,12 @@ void Particles<D>::remove_flagged(std::span<const char> remove) {
   compact_column(group, remove);
   n_local_ = id.size();
   resize_owned_columns();
+  new_layout();
+}
+
+template <int D>
+void Particles<D>::new_layout() {
+  layout_epoch_ = last_epoch.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 
 template <int D>

@@ -81,8 +81,19 @@ class Particles {
   // Sizes the force and tally columns to the owned particles.
   void resize_owned_columns();
 
+  // The sort epoch: a number that changes whenever an index stops meaning the particle it meant
+  // (owned particles added, reordered or removed; ghosts made anew). A cache of particle indices
+  // (bonds' slots, tools' members) remembers the epoch it was built at and rebuilds when the
+  // epoch differs, so that it needs to know nothing of who reorders. Epochs come from one
+  // process-wide counter, so two Particles never share one unless one is a copy of the other
+  // (with the same layout).
+  [[nodiscard]] std::uint64_t layout_epoch() const { return layout_epoch_; }
+
  private:
+  void new_layout();
+
   std::size_t n_local_ = 0;
+  std::uint64_t layout_epoch_ = 0;
 };
 
 }  // namespace macromd

@@ -14,6 +14,7 @@
 #include "macromd/core/system.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/force_term.hpp"
+#include "macromd/integrate/explosion.hpp"
 #include "macromd/scenario/scenario.hpp"
 
 namespace macromd {
@@ -31,7 +32,7 @@ struct Model {
   ForceField<D> forces;
   EngineSettings settings;
   std::vector<BodyReport> bodies;
-  std::vector<Explosion<D>> explosions;  // hand to Simulation::add_explosion
+  std::vector<Explosion<D>> explosions;  // for the Explosions step operation
 };
 
 template <int D>
@@ -45,7 +46,7 @@ template <int D>
 template <int D>
 void prepare_from_scenario(Simulation<D>& sim, const Scenario& scenario);
 
-// Per group of `system`, whether the stage's thermostat acts on it (Simulation::set_thermostat);
+// Per group of `system`, whether the stage's thermostat acts on it (VelocityRescale);
 // empty when it acts on every free group.
 template <int D>
 [[nodiscard]] std::vector<char> thermostat_groups(const System<D>& system,

@@ -2,12 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <cmath>
 
 #include "macromd/core/error.hpp"
-#include "macromd/integrate/langevin.hpp"
-#include "macromd/integrate/velocity_rescale.hpp"
-#include "macromd/integrate/wall_motion.hpp"
+#include "macromd/domain/periodic_halo.hpp"
 
 namespace macromd {
 
@@ -16,6 +15,8 @@ Simulation<D>::Simulation(System<D> system, ForceField<D> forces, EngineSettings
     : system_(std::move(system)),
       forces_(std::move(forces)),
       settings_(settings),
+      domain_(system_.pairs.max_cutoff() + settings.skin),
+      halo_(std::make_unique<PeriodicHalo<D>>()),
       neighbors_(system_.pairs.max_cutoff(), settings.skin),
       integrator_(settings.dt) {}
 
@@ -116,13 +117,92 @@ std::array<std::vector<double>, D> Simulation<D>::whole_step_velocities() const 
 }
 
 template <int D>
-void Simulation<D>::notify(std::int64_t last_step, bool with_state) {
-  if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
-  StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step, &tools_};
-  if (damage_) {
-    damage_->update(system_);
-    info.damage = &*damage_;
+void Simulation<D>::add_operation(std::unique_ptr<StepOperation<D>> operation) {
+  for (int h = 0; h < kHookCount; ++h)
+    if (operation->hooks() & (1u << h)) by_hook_[h].push_back(operation.get());
+  operations_.push_back(std::move(operation));
+}
+
+template <int D>
+void Simulation<D>::begin_stage(std::size_t stage) {
+  for (const auto& op : operations_) op->begin_stage(stage, system_);
+}
+
+template <int D>
+StepContext<D> Simulation<D>::context(bool observed) const {
+  return {integrator_.dt(), settings_.seed, &integrator_, observed};
+}
+
+template <int D>
+void Simulation<D>::run_hook(Hook hook, bool observed) {
+  const int h = std::countr_zero(static_cast<unsigned>(hook));
+  if (by_hook_[h].empty()) return;
+  const auto timer = timers_.time(Phase::kOperations);
+  const StepContext<D> ctx = context(observed);
+  for (StepOperation<D>* op : by_hook_[h]) {
+    switch (hook) {
+      case kAfterDrift:
+        op->after_drift(system_, ctx);
+        break;
+      case kAfterIntegrate:
+        op->after_integrate(system_, ctx);
+        break;
+      case kAfterForce:
+        op->after_force(system_, ctx);
+        break;
+      case kEndOfStep:
+        op->end_of_step(system_, ctx);
+        break;
+    }
   }
+}
+
+template <int D>
+void Simulation<D>::rebuild_neighbors() {
+  const double range = neighbors_.cutoff() + neighbors_.skin();
+  {
+    const auto timer = timers_.time(Phase::kDomain);
+    domain_.update(system_);  // finite check, escapes removed, wrap, sort (a new sort epoch)
+  }
+  {
+    const auto timer = timers_.time(Phase::kHalo);
+    halo_->build(system_.particles, system_.box, range);
+  }
+  const auto timer = timers_.time(Phase::kNeighbor);
+  neighbors_.build(system_);
+}
+
+template <int D>
+void Simulation<D>::update_neighbors() {
+  bool stale = false;
+  {
+    const auto timer = timers_.time(Phase::kNeighbor);
+    stale = neighbors_.stale(system_);
+  }
+  if (!stale) {
+    const auto timer = timers_.time(Phase::kDomain);
+    stale = domain_.needs_update(system_);
+  }
+  if (stale) {
+    rebuild_neighbors();
+    return;
+  }
+  const auto timer = timers_.time(Phase::kHalo);
+  halo_->update(system_.particles);
+}
+
+template <int D>
+void Simulation<D>::compute_forces(bool tally) {
+  const auto timer = timers_.time(Phase::kForce);
+  forces_.compute(system_, neighbors_, tally);
+}
+
+template <int D>
+void Simulation<D>::notify(std::int64_t last_step, bool with_state) {
+  const auto timer = timers_.time(Phase::kObservers);
+  if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
+  StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step};
+  for (const auto& op : operations_) op->publish(info);
   for (const auto& o : observers_)
     if (o->due(system_.step)) o->observe(system_, info);
 }
@@ -132,11 +212,14 @@ void Simulation<D>::prepare() {
   if (prepared_) return;
   validate_setup(system_, settings_);
   integrator_.set_clock_origin(system_.step, system_.time);
-  neighbors_.rebuild(system_);
+  rebuild_neighbors();
   validate_start_distances(system_, neighbors_, settings_);
-  forces_.compute(system_, neighbors_, true);  // tallied: step 0 may be observed
-  tools_.open(system_);
-  tools_.start(system_, neighbors_.rebuilds());
+  compute_forces(true);  // tallied: step 0 may be observed
+  {
+    const auto timer = timers_.time(Phase::kOperations);
+    const StepContext<D> ctx = context(false);
+    for (const auto& op : operations_) op->start(system_, ctx);
+  }
   integrator_.start_from_whole_step(system_);
   prepared_ = true;
 }
@@ -145,79 +228,37 @@ template <int D>
 void Simulation<D>::setup() {
   if (ready_) return;
   prepare();
-  fire_due_explosions();
   const Due due = due_at(system_.step);
+  run_hook(kEndOfStep, due.any);  // explosions due at step 0; analyses of it
   if (due.any) notify(system_.step, due.state);
   ready_ = true;
 }
 
+// One leap-frog step (paper Eq. 24-25) from n to n+1, in phases; the step operations act at
+// their hooks (integrate/step_operation.hpp). Forces come at the end, so that observers of step
+// n+1 see F(n+1) and whole-step velocities.
 template <int D>
 void Simulation<D>::run(std::int64_t steps) {
   if (!ready_) setup();
   const std::int64_t last = system_.step + steps;
   while (system_.step < last) {
-    if (!tools_.empty()) tools_.before_step(system_);
-    integrator_.advance(system_);  // kick with F(n), drift to n+1, reflect
-    if (thermostat_every_ > 0 && system_.step % thermostat_every_ == 0)
-      rescale_velocities(system_, thermostat_temperature_, thermostat_groups_);
-    neighbors_.update_if_needed(system_);  // Verlet list with skin; ghosts follow
+    {
+      const auto timer = timers_.time(Phase::kIntegrate);
+      integrator_.kick_and_drift(system_);  // v(n+1/2) from F(n), group rules; r(n+1)
+    }
+    run_hook(kAfterDrift, false);  // walls move, tools take their step velocity
+    {
+      const auto timer = timers_.time(Phase::kIntegrate);
+      integrator_.finish_step(system_);  // reflecting faces; the clock reads n+1
+    }
+    run_hook(kAfterIntegrate, false);  // rescaling thermostat
+    update_neighbors();                // domain, halo and list if stale; else ghosts follow
     const Due due = due_at(system_.step);
-    forces_.compute(system_, neighbors_, due.state);  // F(n+1); energies if observed
-    if (langevin_damping_ > 0.0)
-      add_langevin_forces(system_, langevin_temperature_, langevin_damping_, integrator_.dt(),
-                          settings_.seed);
-    if (!system_.walls.empty()) settle_walls(system_, integrator_.dt());  // walls' work
-    if (!tools_.empty()) tools_.after_forces(system_, integrator_.dt(), neighbors_.rebuilds());
-    if (!explosions_.empty()) fire_due_explosions();
+    compute_forces(due.state);       // F(n+1); energies and virials if observed
+    run_hook(kAfterForce, due.any);  // Langevin forces; books of walls and tools
+    run_hook(kEndOfStep, due.any);   // explosions; damage
     if (due.any) notify(last, due.state);
   }
-}
-
-template <int D>
-void Simulation<D>::set_thermostat(double temperature, std::int64_t every,
-                                   std::vector<char> groups) {
-  thermostat_temperature_ = temperature;
-  thermostat_groups_ = std::move(groups);
-  thermostat_every_ = every;
-}
-
-template <int D>
-void Simulation<D>::set_langevin(double temperature, double damping) {
-  langevin_temperature_ = temperature;
-  langevin_damping_ = damping;
-}
-
-template <int D>
-void Simulation<D>::add_explosion(Explosion<D> explosion) {
-  explosions_.push_back(std::move(explosion));
-}
-
-template <int D>
-void Simulation<D>::fire_due_explosions() {
-  // Due at the first whole step whose time is not before the explosion's (a step's time is
-  // exact to round-off, hence the tolerance of a millionth of a step).
-  const double now = system_.time + 1e-6 * integrator_.dt();
-  for (auto it = explosions_.begin(); it != explosions_.end();) {
-    if (it->time > now) {
-      ++it;
-      continue;
-    }
-    integrator_.whole_step_velocities(system_, velocity_scratch_);
-    explode(system_, *it, velocity_scratch_, settings_.seed);
-    it = explosions_.erase(it);
-  }
-}
-
-template <int D>
-void Simulation<D>::set_tools_move(bool move) {
-  for (auto& g : system_.groups) g.moving = move;
-  for (auto& w : system_.walls) w.moving = move;  // moving walls are tools too
-}
-
-template <int D>
-void Simulation<D>::track_damage(double factor, bool fragments) {
-  validate_contact_distance(system_.box, system_.pairs, factor);
-  damage_.emplace(factor, fragments);
 }
 
 template <int D>

@@ -1,19 +1,24 @@
 #pragma once
-// The engine: a System, the model that acts on it (force terms, group motion rules), how it is
-// executed (neighbour list, leap-frog) and who watches (observers). The main loop reads like
-// the algorithm of the paper, section 4.
+// The engine: a System, the model that acts on it (force terms, group motion rules, step
+// operations), how it is executed (domain, halo, neighbour list, leap-frog) and who watches
+// (observers). It runs the phases of a step in order and times each (engine/phase_timers.hpp);
+// the main loop reads like the algorithm of the paper, section 4. It knows no step operation by
+// name: thermostats, tools, walls, explosions and damage tracking are StepOperations added to
+// it (integrate/step_operation.hpp).
+#include <array>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "macromd/analysis/tool_ledger.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/domain/domain.hpp"
+#include "macromd/domain/halo_exchange.hpp"
 #include "macromd/engine/observer.hpp"
+#include "macromd/engine/phase_timers.hpp"
 #include "macromd/force/force_term.hpp"
-#include "macromd/integrate/explosion.hpp"
 #include "macromd/integrate/leap_frog.hpp"
+#include "macromd/integrate/step_operation.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
 
 namespace macromd {
@@ -47,26 +52,18 @@ class Simulation {
   // Lets every observer complete its files.
   void finish();
 
-  // Stage controls. A thermostat rescales the free particles to `temperature` every `every`
-  // steps (every = 0 switches it off); tools_move holds kinematic groups still when false.
-  // `groups` (per group, nonzero = thermostatted) limits it to some free groups; empty: all.
-  void set_thermostat(double temperature, std::int64_t every, std::vector<char> groups = {});
-  // A Langevin thermostat (integrate/langevin.hpp) on the free particles from the next force
-  // evaluation on; damping = 0 switches it off.
-  void set_langevin(double temperature, double damping);
-  void set_tools_move(bool move);
-  // A one-shot event, applied at the first whole step at or after its time (before observers
-  // of that step look).
-  void add_explosion(Explosion<D> explosion);
-  // Tracks contacts (coordination, damage, and fragments if asked) at every step an observer
-  // is due, with contacts closer than `factor` pair sigma; observers find it in StepInfo.
-  void track_damage(double factor, bool fragments);
+  // Adds a step operation; its hooks run after those of the operations added before it.
+  void add_operation(std::unique_ptr<StepOperation<D>> operation);
+  // Stage `stage` (from 0) begins: every operation takes its settings for it.
+  void begin_stage(std::size_t stage);
 
   [[nodiscard]] const System<D>& system() const { return system_; }
   [[nodiscard]] System<D>& mutable_system() { return system_; }
   [[nodiscard]] const NeighborList<D>& neighbors() const { return neighbors_; }
-  [[nodiscard]] const LeapFrog<D>& integrator() const { return integrator_; }
-  [[nodiscard]] const ToolLedger<D>& tools() const { return tools_; }
+  [[nodiscard]] const std::vector<std::unique_ptr<StepOperation<D>>>& operations() const {
+    return operations_;
+  }
+  [[nodiscard]] const PhaseTimers& timings() const { return timers_; }
   [[nodiscard]] const EngineSettings& settings() const { return settings_; }
   [[nodiscard]] std::array<std::vector<double>, D> whole_step_velocities() const;
 
@@ -76,26 +73,28 @@ class Simulation {
     bool state = false;  // and one of them needs energies and velocities
   };
   [[nodiscard]] Due due_at(std::int64_t step) const;
+  [[nodiscard]] StepContext<D> context(bool observed) const;
+  // The domain, halo and neighbour phases when the list is stale; else the ghosts follow.
+  void update_neighbors();
+  void rebuild_neighbors();
+  void compute_forces(bool tally);
+  void run_hook(Hook hook, bool observed);
   void notify(std::int64_t last_step, bool with_state);
-  void fire_due_explosions();
 
   System<D> system_;
   ForceField<D> forces_;
   EngineSettings settings_;
+  Domain<D> domain_;
+  std::unique_ptr<HaloExchange<D>> halo_;
   NeighborList<D> neighbors_;
   LeapFrog<D> integrator_;
-  ToolLedger<D> tools_;
+  std::vector<std::unique_ptr<StepOperation<D>>> operations_;
+  std::array<std::vector<StepOperation<D>*>, kHookCount> by_hook_;
   std::vector<std::unique_ptr<Observer<D>>> observers_;
-  std::optional<DamageTracker<D>> damage_;
   std::array<std::vector<double>, D> velocity_scratch_;
+  PhaseTimers timers_;
   bool prepared_ = false;
   bool ready_ = false;
-  double thermostat_temperature_ = 0.0;
-  std::int64_t thermostat_every_ = 0;
-  std::vector<char> thermostat_groups_;
-  double langevin_temperature_ = 0.0;
-  double langevin_damping_ = 0.0;
-  std::vector<Explosion<D>> explosions_;  // not yet applied
 };
 
 // Two particles that start too close, by global id: an InputError that callers who know where

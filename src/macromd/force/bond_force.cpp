@@ -67,16 +67,19 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
   const std::size_t n_bonds = system.bonds.size();
   const IdIndex index_of(std::span<const std::int64_t>(p.id.data(), n));
 
-  // The ghosts of each owned particle (ghost g is particle n + g).
-  const Halo<D>& halo = neighbors.halo();
-  const std::size_t n_ghost = std::min(halo.size(), p.size() - n);
+  // The ghosts of each owned particle (ghost g is particle n + g and carries its source's id;
+  // the far ghost's id, -1, is no particle's), found by id as an MPI halo would need.
+  const std::size_t n_all = p.size();
   ghost_start_.assign(n + 1, 0);
-  ghosts_.resize(n_ghost);
-  for (std::size_t g = 0; g < n_ghost; ++g) ++ghost_start_[halo.source(g) + 1];
+  for (std::size_t g = n; g < n_all; ++g)
+    if (const std::uint32_t src = index_of(p.id[g]); src != IdIndex::kAbsent)
+      ++ghost_start_[src + 1];
   for (std::size_t i = 0; i < n; ++i) ghost_start_[i + 1] += ghost_start_[i];
+  ghosts_.resize(ghost_start_[n]);
   fill_.assign(ghost_start_.begin(), ghost_start_.end() - 1);
-  for (std::size_t g = 0; g < n_ghost; ++g)
-    ghosts_[fill_[halo.source(g)]++] = static_cast<std::uint32_t>(n + g);
+  for (std::size_t g = n; g < n_all; ++g)
+    if (const std::uint32_t src = index_of(p.id[g]); src != IdIndex::kAbsent)
+      ghosts_[fill_[src]++] = static_cast<std::uint32_t>(g);
 
   // Slots: the unbroken bonds with both partners present (not one that left through an open
   // face), by owned index of a: a counting sort, stable in bond order.
@@ -164,11 +167,8 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
     row_[fill_[b_[s]]++] = 2 * s + 1;
   }
 
-  key_list_ = &neighbors;
-  key_rebuilds_ = neighbors.rebuilds();
-  key_size_ = p.size();
+  key_epoch_ = p.layout_epoch();
   key_bonds_ = n_bonds;
-  ++refreshes_;
 }
 
 template <int D>
@@ -282,8 +282,7 @@ void BondForce<D>::evaluate(System<D>& system) const {
 template <int D>
 void BondForce<D>::compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const {
   if (system.bonds.empty()) return;
-  if (key_list_ != &neighbors || key_rebuilds_ != neighbors.rebuilds() ||
-      key_size_ != system.particles.size() || key_bonds_ != system.bonds.size())
+  if (key_epoch_ != system.particles.layout_epoch() || key_bonds_ != system.bonds.size())
     refresh(system, neighbors);
   tally ? evaluate<true>(system) : evaluate<false>(system);
 }

@@ -21,12 +21,12 @@
 // r = 0.9 sigma) but growing as r^-13 under strong compression. The pair loop, which is what
 // costs, is untouched: a scenario without bonds does not even create this term.
 //
-// Periodic boxes: the partner is the nearest of its copies (owned or ghost, neighbor/halo.hpp),
+// Periodic boxes: the partner is the nearest of its copies (owned or ghost, domain/periodic_halo),
 // so a bond may cross a periodic face if it is shorter than the ghost layer (cutoff + skin) and
 // than half the box; a bond found longer at a rebuild stops the run (RunError).
 //
-// Indices change at every neighbour-list rebuild; at each rebuild (a change of
-// neighbors.rebuilds()) the term maps ids to indices, finds each bond's partner copies, and
+// Indices change at every neighbour-list rebuild; whenever they have (a new sort epoch,
+// Particles::layout_epoch) the term maps ids to indices, finds each bond's partner copies, and
 // lays the bonds out in the order of their first particle, with their parameters beside them,
 // so that a step walks memory in the particles' cell order (mutable caches: a term serves one
 // simulation, whose steps run one after the other). Parameters and broken flags of
@@ -54,9 +54,6 @@ class BondForce final : public ForceTerm<D> {
   [[nodiscard]] std::string_view name() const override { return "bonds"; }
   void compute(System<D>& system, const NeighborList<D>& neighbors, bool tally) const override;
 
-  // Times the index caches were refreshed (once per neighbour-list rebuild).
-  [[nodiscard]] std::int64_t refreshes() const { return refreshes_; }
-
  private:
   static constexpr int kSym = kSymComponents<D>;
 
@@ -69,11 +66,9 @@ class BondForce final : public ForceTerm<D> {
   // n_species_^2 pairs; without LJ to cancel one pair with rc2 = 0, which nothing is inside.
   std::vector<LennardJones::Pair> lj_{LennardJones::Pair{0.0, 0.0, 0.0, 0.0, 0.0}};
 
-  // Caches, valid for one neighbour-list build (key below).
-  mutable const void* key_list_ = nullptr;
-  mutable std::int64_t key_rebuilds_ = -1;
-  mutable std::size_t key_size_ = 0, key_bonds_ = 0;
-  mutable std::int64_t refreshes_ = 0;
+  // Caches, valid for one layout of the particles (the sort epoch they were made at).
+  mutable std::uint64_t key_epoch_ = 0;
+  mutable std::size_t key_bonds_ = 0;
   // Per slot (the unbroken bonds whose partners are both present, ordered by the index of a),
   // as columns for a vectorised pass: the bond in System::bonds, the owned indices of a and b,
   // the copy of b nearest to a (b itself or one of its ghosts), the LJ pair to cancel, the

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "macromd/core/error.hpp"
@@ -69,6 +70,41 @@ std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce
   return members.size();
 }
 
+template <int D>
+void Explosions<D>::end_of_step(System<D>& system, const StepContext<D>& context) {
+  // Due at the first whole step whose time is not before the explosion's (a step's time is
+  // exact to round-off, hence the tolerance of a millionth of a step).
+  const double now = system.time + 1e-6 * context.dt;
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (it->time > now) {
+      ++it;
+      continue;
+    }
+    context.integrator->whole_step_velocities(system, whole_);
+    explode(system, *it, whole_, context.seed);
+    it = pending_.erase(it);
+  }
+}
+
+template <int D>
+void Explosions<D>::write_state(StateWriter& out) const {
+  out.tag("explosions");
+  std::vector<int> indices;
+  for (const Explosion<D>& e : pending_) indices.push_back(e.index);
+  out.put_vector(indices);
+}
+
+template <int D>
+void Explosions<D>::read_state(StateReader& in) {
+  in.expect("explosions");
+  const std::vector<int> still = in.get_vector<int>();
+  std::erase_if(pending_, [&](const Explosion<D>& e) {
+    return std::find(still.begin(), still.end(), e.index) == still.end();
+  });
+}
+
+template class Explosions<2>;
+template class Explosions<3>;
 template std::vector<std::size_t> explosion_members<2>(const System<2>&, const Explosion<2>&);
 template std::vector<std::size_t> explosion_members<3>(const System<3>&, const Explosion<3>&);
 template std::size_t explode<2>(System<2>&, const Explosion<2>&, const Columns<2>&, std::uint64_t);

@@ -17,9 +17,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "macromd/core/particles.hpp"
 #include "macromd/core/system.hpp"
+#include "macromd/integrate/step_operation.hpp"
 
 namespace macromd {
 
@@ -50,5 +52,26 @@ template <int D>
 template <int D>
 std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce<Columns<D>>& whole,
                     std::uint64_t seed);
+
+// The run's explosions as a step operation: each is applied once, at the end of the first whole
+// step whose time is not before its own (before observers of that step look), including step 0.
+template <int D>
+class Explosions final : public StepOperation<D> {
+ public:
+  explicit Explosions(std::vector<Explosion<D>> blasts) : pending_(std::move(blasts)) {}
+
+  [[nodiscard]] std::string_view name() const override { return "explosions"; }
+  [[nodiscard]] unsigned hooks() const override { return kEndOfStep; }
+  void end_of_step(System<D>& system, const StepContext<D>& context) override;
+  // The state is which explosions are still to come (by Explosion::index).
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in) override;
+
+  [[nodiscard]] const std::vector<Explosion<D>>& pending() const { return pending_; }
+
+ private:
+  std::vector<Explosion<D>> pending_;  // not yet applied
+  Columns<D> whole_;                   // scratch: whole-step velocities
+};
 
 }  // namespace macromd

@@ -13,13 +13,44 @@
 // half steps that observers see, has exactly <m v^2> = T per component. Without other forces
 // the temperature relaxes as T(t) = T + (T(0) - T) exp(-2 t / tau_d).
 #include <cstdint>
+#include <vector>
 
 #include "macromd/core/system.hpp"
+#include "macromd/integrate/step_operation.hpp"
 
 namespace macromd {
 
 template <int D>
 void add_langevin_forces(System<D>& system, double temperature, double damping, double dt,
                          std::uint64_t seed);
+
+// The thermostat as a step operation: its forces are added to every F(n+1) while the stage's
+// damping is positive (0: off).
+struct LangevinSettings {
+  double temperature = 0.0;
+  double damping = 0.0;  // tau_d, in tau
+};
+
+template <int D>
+class LangevinThermostat final : public StepOperation<D> {
+ public:
+  // Settings per stage; the first are in effect until a stage begins. Stages beyond the list
+  // have it off.
+  explicit LangevinThermostat(std::vector<LangevinSettings> stages);
+
+  [[nodiscard]] std::string_view name() const override { return "langevin"; }
+  [[nodiscard]] unsigned hooks() const override { return kAfterForce; }
+  void begin_stage(std::size_t stage, System<D>& system) override;
+  void after_force(System<D>& system, const StepContext<D>& context) override;
+  [[nodiscard]] std::string describe_stage(std::size_t stage) const override;
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in) override;
+
+  [[nodiscard]] const LangevinSettings& active() const { return active_; }
+
+ private:
+  std::vector<LangevinSettings> stages_;
+  LangevinSettings active_;
+};
 
 }  // namespace macromd

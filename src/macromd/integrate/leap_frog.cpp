@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "macromd/core/boundary_rules.hpp"
-#include "macromd/integrate/wall_motion.hpp"
 
 namespace macromd {
 namespace {
@@ -66,7 +65,7 @@ void kick(const System<D>& system, double dt, double kick_scale, NoDeduce<Column
 }  // namespace
 
 template <int D>
-void LeapFrog<D>::advance(System<D>& system) const {
+void LeapFrog<D>::kick_and_drift(System<D>& system) const {
   auto& p = system.particles;
   kick(system, dt_, 1.0, p.v);
   const std::size_t n = p.n_local();
@@ -77,7 +76,10 @@ void LeapFrog<D>::advance(System<D>& system) const {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) x[i] += v[i] * dt;
   }
-  if (!system.walls.empty()) move_walls(system, dt_);  // analytic walls; reflecting ones bounce
+}
+
+template <int D>
+void LeapFrog<D>::finish_step(System<D>& system) const {
   reflect_at_walls(system);
   ++system.step;
   system.time = origin_time_ + static_cast<double>(system.step - origin_step_) * dt_;

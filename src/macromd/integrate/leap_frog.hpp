@@ -29,9 +29,11 @@ class LeapFrog {
     origin_time_ = time;
   }
 
-  // One kick and drift with the current forces F(n); then reflecting faces act, and the clock
-  // moves to step n+1.
-  void advance(System<D>& system) const;
+  // One step in two halves, between which step operations act on the drifted positions (walls
+  // move, integrate/step_operation.hpp): the kick and drift with the current forces F(n), then
+  // the box's reflecting faces and the clock's move to step n+1.
+  void kick_and_drift(System<D>& system) const;
+  void finish_step(System<D>& system) const;
 
   // Converts whole-step velocities v(n) into the half-step v(n-1/2) = v(n) - F(n)/(2m) dt that
   // leap-frog carries; done once, after the first force evaluation.

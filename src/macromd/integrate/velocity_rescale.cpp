@@ -1,5 +1,7 @@
 #include "macromd/integrate/velocity_rescale.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace macromd {
@@ -38,6 +40,48 @@ void rescale_velocities(System<D>& system, double target_temperature,
   }
 }
 
+template <int D>
+VelocityRescale<D>::VelocityRescale(std::vector<RescaleSettings> stages)
+    : stages_(std::move(stages)) {
+  if (!stages_.empty()) active_ = stages_.front();
+}
+
+template <int D>
+void VelocityRescale<D>::begin_stage(std::size_t stage, System<D>& /*system*/) {
+  active_ = stage < stages_.size() ? stages_[stage] : RescaleSettings{};
+}
+
+template <int D>
+void VelocityRescale<D>::after_integrate(System<D>& system, const StepContext<D>& /*context*/) {
+  if (active_.every > 0 && system.step % active_.every == 0)
+    rescale_velocities(system, active_.temperature, active_.groups);
+}
+
+template <int D>
+std::string VelocityRescale<D>::describe_stage(std::size_t stage) const {
+  if (stage >= stages_.size() || stages_[stage].every <= 0) return {};
+  return fmt::format(", thermostat T = {} every {}", stages_[stage].temperature,
+                     stages_[stage].every);
+}
+
+template <int D>
+void VelocityRescale<D>::write_state(StateWriter& out) const {
+  out.tag("velocity_rescale");
+  out.put(active_.temperature);
+  out.put(active_.every);
+  out.put_vector(active_.groups);
+}
+
+template <int D>
+void VelocityRescale<D>::read_state(StateReader& in) {
+  in.expect("velocity_rescale");
+  active_.temperature = in.get<double>();
+  active_.every = in.get<std::int64_t>();
+  active_.groups = in.get_vector<char>();
+}
+
+template class VelocityRescale<2>;
+template class VelocityRescale<3>;
 template void rescale_velocities<2>(System<2>&, double, const std::vector<char>&);
 template void rescale_velocities<3>(System<3>&, double, const std::vector<char>&);
 

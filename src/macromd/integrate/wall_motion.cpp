@@ -62,6 +62,42 @@ void settle_walls(System<D>& system, double dt) {
   }
 }
 
+template <int D>
+WallMotion<D>::WallMotion(std::vector<char> moving_per_stage)
+    : moving_per_stage_(std::move(moving_per_stage)) {
+  if (!moving_per_stage_.empty()) moving_ = moving_per_stage_.front() != 0;
+}
+
+template <int D>
+void WallMotion<D>::begin_stage(std::size_t stage, System<D>& system) {
+  moving_ = stage >= moving_per_stage_.size() || moving_per_stage_[stage] != 0;
+  for (Wall& w : system.walls) w.moving = moving_;
+}
+
+template <int D>
+void WallMotion<D>::after_drift(System<D>& system, const StepContext<D>& context) {
+  if (!system.walls.empty()) move_walls(system, context.dt);
+}
+
+template <int D>
+void WallMotion<D>::after_force(System<D>& system, const StepContext<D>& context) {
+  if (!system.walls.empty()) settle_walls(system, context.dt);
+}
+
+template <int D>
+void WallMotion<D>::write_state(StateWriter& out) const {
+  out.tag("wall_motion");
+  out.put(moving_);
+}
+
+template <int D>
+void WallMotion<D>::read_state(StateReader& in) {
+  in.expect("wall_motion");
+  moving_ = in.get<bool>();
+}
+
+template class WallMotion<2>;
+template class WallMotion<3>;
 template void move_walls<2>(System<2>&, double);
 template void move_walls<3>(System<3>&, double);
 template void settle_walls<2>(System<2>&, double);

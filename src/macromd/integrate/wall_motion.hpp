@@ -14,7 +14,10 @@
 // trapezoid  W += -(F(n) + F(n+1))/2 u dt  with F the force on the wall, the same rule as a
 // tool's (analysis/tool_ledger.hpp), so that total energy(t) - total energy(0) = W(t) up to
 // O(dt^2). Particles are visited serially in index order: deterministic for any thread count.
+#include <vector>
+
 #include "macromd/core/system.hpp"
+#include "macromd/integrate/step_operation.hpp"
 
 namespace macromd {
 
@@ -23,5 +26,28 @@ void move_walls(System<D>& system, double dt);
 
 template <int D>
 void settle_walls(System<D>& system, double dt);
+
+// The two as a step operation on System::walls, which also holds moving walls still in stages
+// that hold the tools still (moving walls are tools too). The walls' positions and books are
+// part of the System; the operation's own state is the stage's flag.
+template <int D>
+class WallMotion final : public StepOperation<D> {
+ public:
+  // Per stage, whether walls move; the first is in effect until a stage begins. Stages beyond
+  // the list let them move.
+  explicit WallMotion(std::vector<char> moving_per_stage = {});
+
+  [[nodiscard]] std::string_view name() const override { return "wall_motion"; }
+  [[nodiscard]] unsigned hooks() const override { return kAfterDrift | kAfterForce; }
+  void begin_stage(std::size_t stage, System<D>& system) override;
+  void after_drift(System<D>& system, const StepContext<D>& context) override;
+  void after_force(System<D>& system, const StepContext<D>& context) override;
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in) override;
+
+ private:
+  std::vector<char> moving_per_stage_;
+  bool moving_ = true;
+};
 
 }  // namespace macromd

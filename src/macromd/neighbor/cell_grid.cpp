@@ -19,6 +19,17 @@ void CellGrid<D>::define(const Vec<D>& lo, const Vec<D>& hi, double min_cell) {
 }
 
 template <int D>
+void CellGrid<D>::define_for(const Box<D>& box, double range) {
+  Vec<D> lo = box.lo, hi = box.hi;
+  for (int d = 0; d < D; ++d) {
+    if (!box.periodic(d)) continue;
+    lo[d] -= range;
+    hi[d] += range;
+  }
+  define(lo, hi, range);
+}
+
+template <int D>
 std::size_t CellGrid<D>::cell_of(const Vec<D>& r) const {
   std::array<int, D> c;
   for (int d = 0; d < D; ++d) {

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "macromd/core/box.hpp"
 #include "macromd/core/vec.hpp"
 
 namespace macromd {
@@ -17,6 +18,12 @@ class CellGrid {
  public:
   // Covers [lo, hi] with cells no narrower than `min_cell` (at least one per axis).
   void define(const Vec<D>& lo, const Vec<D>& hi, double min_cell);
+
+  // The grid of a box for interactions of `range`: cells no narrower than range, reaching range
+  // beyond periodic faces (where ghosts lie); on other axes particles stay in the box (open
+  // ones are removed, reflecting ones mirrored back). The domain's sort and the neighbour list
+  // use the same grid.
+  void define_for(const Box<D>& box, double range);
 
   // Bins the first `n` points of columns x (clamped into the grid), in index order.
   void bin(const std::array<std::vector<double>, D>& x, std::size_t n);

@@ -7,27 +7,9 @@
 #include <limits>
 #include <numeric>
 
-#include "macromd/core/boundary_rules.hpp"
 #include "macromd/core/error.hpp"
 
 namespace macromd {
-
-namespace {
-
-// A rebuild is where an unstable run is caught: a position that is no longer finite.
-template <int D>
-void require_finite_positions(const System<D>& system) {
-  const auto& p = system.particles;
-  for (std::size_t i = 0; i < p.n_local(); ++i)
-    for (int d = 0; d < D; ++d)
-      if (!std::isfinite(p.x[d][i]))
-        throw RunError(fmt::format(
-            "the run went unstable at step {}: particle {} has a non-finite {} coordinate "
-            "(reduce the timestep or check for overlapping particles)",
-            system.step, p.id[i], kAxisName[d]));
-}
-
-}  // namespace
 
 template <int D>
 double NeighborList<D>::max_displacement2(const System<D>& system) const {
@@ -66,62 +48,31 @@ void NeighborList<D>::require_no_missed_pairs(const System<D>& system) const {
 }
 
 template <int D>
-bool NeighborList<D>::update_if_needed(System<D>& system) {
+bool NeighborList<D>::stale(const System<D>& system) const {
   const std::size_t n = system.particles.n_local();
-  const bool same_particles = x_at_build_[0].size() == n;
-  const double moved2 = same_particles ? max_displacement2(system) : 0.0;
+  if (x_at_build_[0].size() != n) return true;
+  const double moved2 = max_displacement2(system);
   if (moved2 > skin_ * skin_) require_no_missed_pairs(system);
-  if (!same_particles || moved2 > 0.25 * skin_ * skin_ || any_escaped(system)) {
-    rebuild(system);
-    return true;
-  }
-  halo_.update(system.particles);
-  return false;
+  return moved2 > 0.25 * skin_ * skin_;
 }
 
 template <int D>
-void NeighborList<D>::define_grid(const System<D>& system) {
-  // Ghosts reach `range` beyond periodic faces; on other axes particles stay in the box (open
-  // ones have just been removed, reflecting ones mirrored back).
-  const double range = cutoff_ + skin_;
-  Vec<D> lo = system.box.lo, hi = system.box.hi;
-  for (int d = 0; d < D; ++d) {
-    if (!system.box.periodic(d)) continue;
-    lo[d] -= range;
-    hi[d] += range;
-  }
-  grid_.define(lo, hi, range);
-}
-
-template <int D>
-void NeighborList<D>::sort_in_cell_order(System<D>& system) {
-  auto& p = system.particles;
-  grid_.bin(p.x, p.n_local());
-  std::vector<std::uint32_t> order;
-  order.reserve(p.n_local());
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
-    for (std::uint32_t i : grid_.members(c)) order.push_back(i);
-  p.permute(order);
-}
-
-template <int D>
-void NeighborList<D>::rebuild(System<D>& system) {
-  auto& p = system.particles;
-  p.clear_ghosts();
-  require_finite_positions(system);
-  last_removed_ = remove_escaped(system);
-  wrap_periodic_axes(system);
-  define_grid(system);
-  sort_in_cell_order(system);
-  halo_.build(p, system.box, cutoff_ + skin_);
-  grid_.bin(p.x, p.size());
-
+void NeighborList<D>::add_far_ghost(System<D>& system) {
   // The far ghost sits well outside any box, at a distance whose powers neither overflow nor
   // become denormal in a force evaluation.
+  auto& p = system.particles;
   Vec<D> far = system.box.hi;
   for (int d = 0; d < D; ++d) far[d] += 1e6 * (1.0 + system.box.length(d));
   far_index_ = static_cast<std::uint32_t>(p.size());
   p.add_far_ghost(far);
+}
+
+template <int D>
+void NeighborList<D>::build(System<D>& system) {
+  auto& p = system.particles;
+  grid_.define_for(system.box, cutoff_ + skin_);
+  grid_.bin(p.x, p.size());
+  add_far_ghost(system);  // after binning: it is in no cell
 
   const std::size_t n = p.n_local();
   count_.assign(n, 0);

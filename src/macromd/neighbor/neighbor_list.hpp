@@ -13,19 +13,18 @@
 // shorter than their block's longest are padded with a far-away ghost (far_index()), whose
 // distance fails every cutoff test, so the loop needs no per-lane length mask.
 //
-// The list is rebuilt when any particle has moved more than skin/2 since the last build (so no
-// pair can have come from beyond cutoff + skin into the cutoff), or a particle has left through
-// an open face. A particle that moved more than the whole skin did so in a single step, and
-// the run stops as unstable (RunError) rather than go on with missed pairs. A rebuild also removes
-// escaped particles, wraps periodic coordinates, sorts the owned particles in cell order (for cache
-// locality) and makes the ghosts anew.
+// The list must be rebuilt when any particle has moved more than skin/2 since the last build
+// (so no pair can have come from beyond cutoff + skin into the cutoff); stale() says so. A
+// particle that moved more than the whole skin did so in a single step, and the run stops as
+// unstable (RunError) rather than go on with missed pairs. The build itself is only the list:
+// removing escaped particles, wrapping and sorting are the domain step (domain/domain.hpp) and
+// the ghosts the halo step (domain/halo_exchange.hpp), which the engine runs before it.
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "macromd/core/system.hpp"
 #include "macromd/neighbor/cell_grid.hpp"
-#include "macromd/neighbor/halo.hpp"
 
 namespace macromd {
 
@@ -37,15 +36,18 @@ class NeighborList {
   NeighborList() = default;
   NeighborList(double cutoff, double skin) : cutoff_(cutoff), skin_(skin) {}
 
-  // Rebuilds if needed, otherwise moves the ghosts along. Returns whether it rebuilt.
-  bool update_if_needed(System<D>& system);
-  void rebuild(System<D>& system);
+  // Whether the list no longer covers every pair within the cutoff: particles were added or
+  // removed since the build, or one moved more than skin/2. Throws RunError when one moved more
+  // than the whole skin (pairs may have been missed).
+  [[nodiscard]] bool stale(const System<D>& system) const;
+  // Builds the list of the owned particles over them and their ghosts: appends the far ghost,
+  // bins every particle into cells, fills the table. Owned particles must be wrapped (domain
+  // step) and the ghosts made (halo step).
+  void build(System<D>& system);
 
   [[nodiscard]] double cutoff() const { return cutoff_; }
   [[nodiscard]] double skin() const { return skin_; }
   [[nodiscard]] std::int64_t rebuilds() const { return rebuilds_; }
-  // Particles removed through open faces by the last rebuild.
-  [[nodiscard]] std::int64_t last_removed() const { return last_removed_; }
 
   // Number of neighbours of owned particle i, and the m-th of them.
   [[nodiscard]] std::uint32_t count(std::size_t i) const { return count_[i]; }
@@ -61,13 +63,11 @@ class NeighborList {
   [[nodiscard]] std::size_t blocks() const { return block_length_.size(); }
   [[nodiscard]] std::uint32_t block_length(std::size_t b) const { return block_length_[b]; }
   [[nodiscard]] std::uint32_t far_index() const { return far_index_; }
-  [[nodiscard]] const Halo<D>& halo() const { return halo_; }
 
  private:
   [[nodiscard]] double max_displacement2(const System<D>& system) const;
   void require_no_missed_pairs(const System<D>& system) const;
-  void define_grid(const System<D>& system);
-  void sort_in_cell_order(System<D>& system);
+  void add_far_ghost(System<D>& system);
   // Fills the table; returns false (and raises stride_) if a row overflowed.
   bool fill(const System<D>& system);
   void pad_rows();
@@ -75,9 +75,7 @@ class NeighborList {
   double cutoff_ = 0.0;
   double skin_ = 0.3;
   std::int64_t rebuilds_ = 0;
-  std::int64_t last_removed_ = 0;
   CellGrid<D> grid_;
-  Halo<D> halo_;
   std::size_t stride_ = 0;
   std::uint32_t far_index_ = 0;
   std::vector<std::uint32_t> table_;

@@ -1,4 +1,4 @@
-#include "macromd/neighbor/halo.hpp"
+#include "macromd/domain/periodic_halo.hpp"
 
 #include <cassert>
 #include <cmath>
@@ -6,7 +6,7 @@
 namespace macromd {
 
 template <int D>
-void Halo<D>::build(Particles<D>& particles, const Box<D>& box, double width) {
+void PeriodicHalo<D>::build(Particles<D>& particles, const Box<D>& box, double width) {
   particles.clear_ghosts();
   source_.clear();
   for (auto& s : shift_) s.clear();
@@ -43,7 +43,7 @@ void Halo<D>::build(Particles<D>& particles, const Box<D>& box, double width) {
 }
 
 template <int D>
-void Halo<D>::update(Particles<D>& particles) const {
+void PeriodicHalo<D>::update(Particles<D>& particles) const {
   const std::size_t n_local = particles.n_local();
   const std::size_t n_ghost = source_.size();
   for (int d = 0; d < D; ++d) {
@@ -59,7 +59,7 @@ void Halo<D>::update(Particles<D>& particles) const {
   }
 }
 
-template class Halo<2>;
-template class Halo<3>;
+template class PeriodicHalo<2>;
+template class PeriodicHalo<3>;
 
 }  // namespace macromd

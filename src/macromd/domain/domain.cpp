@@ -1,0 +1,57 @@
+#include "macromd/domain/domain.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "macromd/core/boundary_rules.hpp"
+#include "macromd/core/error.hpp"
+
+namespace macromd {
+namespace {
+
+template <int D>
+void require_finite_positions(const System<D>& system) {
+  const auto& p = system.particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i)
+    for (int d = 0; d < D; ++d)
+      if (!std::isfinite(p.x[d][i]))
+        throw RunError(fmt::format(
+            "the run went unstable at step {}: particle {} has a non-finite {} coordinate "
+            "(reduce the timestep or check for overlapping particles)",
+            system.step, p.id[i], kAxisName[d]));
+}
+
+}  // namespace
+
+template <int D>
+bool Domain<D>::needs_update(const System<D>& system) const {
+  return any_escaped(system);
+}
+
+template <int D>
+std::int64_t Domain<D>::update(System<D>& system) {
+  system.particles.clear_ghosts();
+  require_finite_positions(system);
+  last_removed_ = remove_escaped(system);
+  wrap_periodic_axes(system);
+  sort_in_cell_order(system);
+  return last_removed_;
+}
+
+template <int D>
+void Domain<D>::sort_in_cell_order(System<D>& system) {
+  auto& p = system.particles;
+  grid_.define_for(system.box, range_);
+  grid_.bin(p.x, p.n_local());
+  order_.clear();
+  order_.reserve(p.n_local());
+  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
+    for (std::uint32_t i : grid_.members(c)) order_.push_back(i);
+  p.permute(order_);
+}
+
+template class Domain<2>;
+template class Domain<3>;
+
+}  // namespace macromd

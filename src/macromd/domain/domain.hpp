@@ -1,0 +1,43 @@
+#pragma once
+// The domain step of a rebuild: it makes the owned particles ready for new ghosts and a new
+// neighbour list, in this order:
+//   1. every position must be finite (this is where an unstable run is caught, RunError);
+//   2. particles that have left through an open face are removed (and counted in System::lost);
+//   3. coordinates along periodic axes are wrapped into [lo, hi);
+//   4. the owned particles are sorted into the order of the cells of the neighbour grid
+//      (neighbor/cell_grid.hpp), so that neighbours lie close in memory.
+// Steps 2 and 4 change indices; Particles::layout_epoch announces it to every cache of indices.
+// With MPI this is also where particles migrate to the rank that owns their new position.
+#include <cstdint>
+
+#include "macromd/core/system.hpp"
+#include "macromd/neighbor/cell_grid.hpp"
+
+namespace macromd {
+
+template <int D>
+class Domain {
+ public:
+  // `range`: the reach of the neighbour list (cutoff + skin), the width of the sort's cells.
+  explicit Domain(double range = 0.0) : range_(range) {}
+
+  // Whether particles must be removed before the next step can be trusted: one has left
+  // through an open face.
+  [[nodiscard]] bool needs_update(const System<D>& system) const;
+  // Runs the four jobs above on the owned particles (ghosts are dropped first). Returns how many
+  // particles were removed.
+  std::int64_t update(System<D>& system);
+
+  // Particles removed through open faces by the last update.
+  [[nodiscard]] std::int64_t last_removed() const { return last_removed_; }
+
+ private:
+  void sort_in_cell_order(System<D>& system);
+
+  double range_;
+  std::int64_t last_removed_ = 0;
+  CellGrid<D> grid_;
+  std::vector<std::uint32_t> order_;
+};
+
+}  // namespace macromd
