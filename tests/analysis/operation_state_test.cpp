@@ -7,7 +7,7 @@
 
 #include "macromd/analysis/damage_tracking.hpp"
 #include "macromd/analysis/tool_books.hpp"
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
 #include "support/test_systems.hpp"
 
 namespace macromd {

@@ -1,6 +1,6 @@
 #include "macromd/analysis/damage_tracking.hpp"
 
-#include "macromd/engine/observer.hpp"
+#include "macromd/observe/observer.hpp"
 
 namespace macromd {
 

@@ -5,7 +5,7 @@
 // itself is their group's rule, applied by the integrator.
 #include <vector>
 
-#include "macromd/analysis/tool_ledger.hpp"
+#include "macromd/observe/tool_ledger.hpp"
 #include "macromd/integrate/step_operation.hpp"
 
 namespace macromd {

@@ -5,13 +5,13 @@
 //   2. particles that have left through an open face are removed (and counted in System::lost);
 //   3. coordinates along periodic axes are wrapped into [lo, hi);
 //   4. the owned particles are sorted into the order of the cells of the neighbour grid
-//      (neighbor/cell_grid.hpp), so that neighbours lie close in memory.
+//      (domain/cell_grid.hpp), so that neighbours lie close in memory.
 // Steps 2 and 4 change indices; Particles::layout_epoch announces it to every cache of indices.
 // With MPI this is also where particles migrate to the rank that owns their new position.
 #include <cstdint>
 
 #include "macromd/core/system.hpp"
-#include "macromd/neighbor/cell_grid.hpp"
+#include "macromd/domain/cell_grid.hpp"
 
 namespace macromd {
 

@@ -14,12 +14,12 @@
 #include "macromd/core/system.hpp"
 #include "macromd/domain/domain.hpp"
 #include "macromd/domain/halo_exchange.hpp"
-#include "macromd/engine/observer.hpp"
 #include "macromd/engine/phase_timers.hpp"
 #include "macromd/force/force_term.hpp"
 #include "macromd/integrate/leap_frog.hpp"
 #include "macromd/integrate/step_operation.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
+#include "macromd/observe/observer.hpp"
 
 namespace macromd {
 

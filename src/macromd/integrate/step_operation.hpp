@@ -30,7 +30,7 @@
 namespace macromd {
 
 template <int D>
-struct StepInfo;  // engine/observer.hpp: what observers get
+struct StepInfo;  // observe/observer.hpp: what observers get
 
 // The hooks an operation uses, as bits of StepOperation::hooks().
 enum Hook : unsigned {

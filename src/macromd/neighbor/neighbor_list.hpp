@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "macromd/core/system.hpp"
-#include "macromd/neighbor/cell_grid.hpp"
+#include "macromd/domain/cell_grid.hpp"
 
 namespace macromd {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "macromd/engine/build_model.hpp"
+#include "macromd/setup/build_model.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/integrate/step_operation.hpp"
 #include "macromd/scenario/scenario.hpp"

@@ -1,4 +1,4 @@
-#include "macromd/neighbor/cell_grid.hpp"
+#include "macromd/domain/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
