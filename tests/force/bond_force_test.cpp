@@ -14,6 +14,7 @@
 #include "macromd/force/lennard_jones.hpp"
 #include "macromd/force/pair_force.hpp"
 #include "macromd/scene/bonds.hpp"
+#include "support/test_systems.hpp"
 
 namespace macromd {
 namespace {
@@ -51,7 +52,7 @@ std::size_t index_of(const System<D>& s, std::int64_t id) {
 // Forces, energies and virials of `forces` on `s`, after a neighbour-list build.
 template <int D>
 void compute(System<D>& s, const ForceField<D>& forces, NeighborList<D>& list) {
-  testing::rebuild(s, list);
+  macromd::testing::rebuild(s, list);
   forces.compute(s, list, true);
 }
 
