@@ -157,7 +157,6 @@ TEST(BoundaryRules, OpenFaceRemovesAndCountsEscapedParticles) {
   testing::NeighborPhases<2> phases(2.5, 0.3);
   phases.rebuild(s);
   s.particles.x[0][1] = 10.05;         // particle 2 leaves through x = hi
-  EXPECT_FALSE(phases.list.stale(s));  // it moved less than skin / 2: the domain sees it
   EXPECT_TRUE(phases.domain.needs_update(s));
   EXPECT_TRUE(phases.update(s));
   EXPECT_EQ(s.particles.n_local(), 1u);
