@@ -156,7 +156,7 @@ TEST(BoundaryRules, OpenFaceRemovesAndCountsEscapedParticles) {
   s.particles.add(Vec<2>{{9.9, 5.0}}, Vec<2>{}, 0, 2);
   testing::NeighborPhases<2> phases(2.5, 0.3);
   phases.rebuild(s);
-  s.particles.x[0][1] = 10.05;         // particle 2 leaves through x = hi
+  s.particles.x[0][1] = 10.05;  // particle 2 leaves through x = hi
   EXPECT_TRUE(phases.domain.needs_update(s));
   EXPECT_TRUE(phases.update(s));
   EXPECT_EQ(s.particles.n_local(), 1u);

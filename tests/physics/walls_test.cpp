@@ -13,6 +13,7 @@
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/scenario/parse.hpp"
 #include "macromd/setup/build_model.hpp"
+#include "macromd/setup/step_operations.hpp"
 
 namespace macromd {
 namespace {
@@ -31,8 +32,8 @@ template <int D>
 WallRun<D> start(const Scenario& s, std::int64_t thermo_every) {
   Model<D> model = build_model<D>(s);
   WallRun<D> run;
-  run.sim = std::make_unique<Simulation<D>>(std::move(model.system), std::move(model.forces),
-                                            model.settings);
+  // With the scenario's step operations: walls move and keep their books.
+  run.sim = std::make_unique<Simulation<D>>(make_simulation(std::move(model), s));
   auto log = std::make_unique<ThermoLog<D>>(thermo_every, "", nullptr);
   run.thermo = log.get();
   run.sim->add_observer(std::move(log));
