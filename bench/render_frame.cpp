@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
              static_cast<double>(bytes.size()) / 1e6);
   if (!png_path.empty()) renderer.write_png(png_path);
 
-  // The engine keeps particles in cell order (neighbor/cell_grid.hpp), so in a run the discs
+  // The engine keeps particles in cell order (domain/cell_grid.hpp), so in a run the discs
   // arrive in spatial order and their pixels stay in cache; the random order above is the
   // worst case.
   Columns sorted = c2;

@@ -16,6 +16,7 @@
 #include "macromd/force/pair_force.hpp"
 #include "macromd/force/potentials.hpp"
 #include "macromd/scene/bonds.hpp"
+#include "support/test_systems.hpp"
 
 namespace macromd {
 namespace {
@@ -53,7 +54,7 @@ std::size_t index_of(const System<D>& s, std::int64_t id) {
 // Forces, energies and virials of `forces` on `s`, after a neighbour-list build.
 template <int D>
 void compute(System<D>& s, const ForceField<D>& forces, NeighborList<D>& list) {
-  list.rebuild(s);
+  macromd::testing::rebuild(s, list);
   forces.compute(s, list, true);
 }
 
@@ -240,7 +241,8 @@ TEST(BondForce, ABreakingBondGivesItsPairInteractionBackInTheStepItBreaks) {
   EXPECT_EQ(s.exclusion_changes, 1);
 
   // The next update rebuilds with the pair in the list, and the pair loop gives the same.
-  EXPECT_TRUE(list.update_if_needed(s));
+  EXPECT_TRUE(list.stale(s));  // a bond broke: the exclusions changed
+  testing::rebuild(s, list);
   EXPECT_EQ(list.count(index_of(s, 1)), 1u);
   forces.compute(s, list, true);
   EXPECT_EQ(s.particles.f[0][index_of(s, 1)], -lj.force_over_r * 1.25);

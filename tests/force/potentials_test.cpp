@@ -187,7 +187,7 @@ TEST(Potentials, MixedLoopGivesEachPairItsOwnPotential) {
   system.box.boundary = {Boundary::kReflecting, Boundary::kReflecting};
   testing::add_random_particles(system, 120, 0.8, 12345, 3);
   NeighborList<2> list(table.max_cutoff(), 0.3);
-  list.rebuild(system);
+  testing::rebuild(system, list);
   auto& p = system.particles;
   p.resize_owned_columns();
   for (int d = 0; d < 2; ++d) std::fill(p.f[d].begin(), p.f[d].end(), 0.0);

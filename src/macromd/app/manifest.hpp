@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "macromd/core/units.hpp"
 
@@ -33,6 +35,9 @@ struct Manifest {
   // thermo.csv's conventions ([output] thermo_norm, thermo_com), written as "thermo".
   std::string thermo_norm = "per-particle";
   std::string thermo_com = "removed";
+  // Wall-clock seconds per phase of the step (engine/phase_timers.hpp), written as "timings"
+  // when the run has ended.
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);

@@ -68,7 +68,7 @@ template <int D>
 [[nodiscard]] bool needs_state(TrajectoryQuantity q);
 [[nodiscard]] bool needs_state(std::span<const TrajectoryQuantity> quantities);
 // Whether a quantity comes from the contact analysis (coordination, damage): the run must
-// track damage (Simulation::track_damage) for a writer of it.
+// track damage (the DamageTracking step operation) for a writer of it.
 [[nodiscard]] bool needs_contacts(TrajectoryQuantity q);
 [[nodiscard]] bool needs_contacts(std::span<const TrajectoryQuantity> quantities);
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "macromd/core/error.hpp"
-#include "macromd/neighbor/cell_grid.hpp"
+#include "macromd/domain/cell_grid.hpp"
 
 namespace macromd {
 namespace {

@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/observe/contacts.hpp"
 #include "macromd/observe/fragments.hpp"
@@ -39,6 +40,11 @@ class DamageTracker {
   [[nodiscard]] const std::vector<double>& damage() const { return damage_; }
   [[nodiscard]] const FragmentCount& fragments() const { return fragments_; }
   [[nodiscard]] const ContactList& contacts() const { return contacts_; }
+
+  // The initial contacts (what the run remembers), for checkpoints. The values of the last
+  // update are not saved: the next update makes them anew.
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
 
  private:
   double factor_;

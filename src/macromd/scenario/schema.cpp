@@ -56,7 +56,7 @@ std::vector<SectionSpec> make_schema() {
     key("thermostat", "table", "", "none", "a thermostat on the free particles, for preparation stages"),
    }},
   {.path = "stage.thermostat", .singular = "thermostat", .plural = "", .array = false, .default_names = false,
-   .consumer = "app/run_command (Simulation::set_thermostat, set_langevin)",
+   .consumer = "setup/step_operations (VelocityRescale, LangevinThermostat)",
    .docs = {{"docs/scenario.md", "## `[[stage]]`", "thermostat."}},
    .keys = {
     key("type", "string", "", "\"rescale\"", "`rescale` (velocity rescaling) or `langevin`").one_of({"rescale", "langevin"}),

@@ -1,4 +1,4 @@
-#include "macromd/neighbor/cell_grid.hpp"
+#include "macromd/domain/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +16,17 @@ void CellGrid<D>::define(const Vec<D>& lo, const Vec<D>& hi, double min_cell) {
     total *= static_cast<std::size_t>(dims_[d]);
   }
   cell_start_.assign(total + 1, 0);
+}
+
+template <int D>
+void CellGrid<D>::define_for(const Box<D>& box, double range) {
+  Vec<D> lo = box.lo, hi = box.hi;
+  for (int d = 0; d < D; ++d) {
+    if (!box.periodic(d)) continue;
+    lo[d] -= range;
+    hi[d] += range;
+  }
+  define(lo, hi, range);
 }
 
 template <int D>
