@@ -242,7 +242,7 @@ TEST(BondForce, ABreakingBondGivesItsPairInteractionBackInTheStepItBreaks) {
 
   // The next update rebuilds with the pair in the list, and the pair loop gives the same.
   EXPECT_TRUE(list.stale(s));  // a bond broke: the exclusions changed
-  testing::rebuild(s, list);
+  macromd::testing::rebuild(s, list);
   EXPECT_EQ(list.count(index_of(s, 1)), 1u);
   forces.compute(s, list, true);
   EXPECT_EQ(s.particles.f[0][index_of(s, 1)], -lj.force_over_r * 1.25);
