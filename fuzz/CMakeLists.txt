@@ -34,6 +34,11 @@ else()
     add_test(NAME FuzzReplay.${t} COMMAND fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
   endforeach()
   # libFuzzer itself for a few seconds a target, when clang is here (exit 77: skipped, and why).
-  add_test(NAME FuzzSmoke.libFuzzer COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --smoke)
-  set_tests_properties(FuzzSmoke.libFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # It builds the whole library a second time with clang and sanitizers (minutes on 2 cores), so
+  # it is part of the suite only when asked for: -DMACROMD_FUZZ_SMOKE=ON, or `scripts/fuzz --smoke`.
+  option(MACROMD_FUZZ_SMOKE "run a short libFuzzer campaign of every target in the test suite" OFF)
+  if(MACROMD_FUZZ_SMOKE)
+    add_test(NAME FuzzSmoke.libFuzzer COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --smoke)
+    set_tests_properties(FuzzSmoke.libFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endif()
 endif()

@@ -201,7 +201,6 @@ lattice = { type = "hex", spacing = 1.12 }
 TEST_F(SweepCli, RefusesBeforeAnyRun) {
   const std::string out = dir_.file("sweep");
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
-           {"--set-list simulation.seed=1,2", "no field output"},
            {"--set-list simulation.seed=1,2 --set-list simulation.timestep=0.001",
             "zipped lists must have the same length"},
            {"--set-list simulation.seed=1", "a sweep compares at least two"},

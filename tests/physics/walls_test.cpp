@@ -210,6 +210,7 @@ name = "g"
 species = ["g", "g"]
 epsilon = 1e-300
 cutoff = 0.3
+allow_short_cutoff = true
 [[body]]
 name = "gas"
 species = "g"

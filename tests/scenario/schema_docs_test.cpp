@@ -118,9 +118,10 @@ TEST(Schema, EveryKeyHasTypeDefaultMeaningAndReader) {
 }
 
 TEST(Schema, TopSectionsAndArraysOfTables) {
-  EXPECT_EQ(schema_top_sections(),
-            (std::vector<std::string>{"simulation", "stage", "box", "species", "pair", "body",
-                                      "gravity", "drag", "wall", "explosion", "output", "units"}));
+  EXPECT_EQ(
+      schema_top_sections(),
+      (std::vector<std::string>{"simulation", "stage", "box", "species", "pair", "body", "gravity",
+                                "drag", "wall", "explosion", "output", "units", "sweep"}));
   for (const char* path :
        {"stage", "species", "pair", "body", "gravity", "drag", "wall", "explosion",
         "output.trajectory", "output.image", "output.field", "output.profile", "output.probe"})

@@ -24,8 +24,9 @@ double interaction_range(const Scenario& s) {
   for (const SpeciesSection& sp : s.species) sigma = std::max(sigma, sp.sigma);
   double cutoff = s.simulation.cutoff * sigma;
   for (const PairSection& p : s.pairs) {
-    if (p.cutoff) cutoff = std::max(cutoff, *p.cutoff);
-    if (p.sigma) cutoff = std::max(cutoff, s.simulation.cutoff * *p.sigma);
+    if (const auto rc = p.value("cutoff")) cutoff = std::max(cutoff, *rc);
+    if (const auto sigma = p.value("sigma"))
+      cutoff = std::max(cutoff, s.simulation.cutoff * *sigma);
   }
   return cutoff + s.simulation.skin;
 }

@@ -33,8 +33,8 @@
 namespace macromd {
 namespace {
 
-// Exit statuses of a run (README.md, docs/reliability.md): 0 completed, 1 failed, 3 unstable, 128 + signal
-// interrupted (130 SIGINT, 143 SIGTERM); 2, bad input, comes from main's InputError handler.
+// Exit statuses of a run (README.md, docs/reliability.md): 0 completed, 1 failed, 3 unstable, 128 +
+// signal interrupted (130 SIGINT, 143 SIGTERM); 2, bad input, comes from main's InputError handler.
 constexpr int kFailed = 1;
 constexpr int kUnstable = 3;
 

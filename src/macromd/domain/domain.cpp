@@ -6,6 +6,7 @@
 
 #include "macromd/core/boundary_rules.hpp"
 #include "macromd/core/error.hpp"
+#include "macromd/core/instability_error.hpp"
 
 namespace macromd {
 namespace {
@@ -16,7 +17,7 @@ void require_finite_positions(const System<D>& system) {
   for (std::size_t i = 0; i < p.n_local(); ++i)
     for (int d = 0; d < D; ++d)
       if (!std::isfinite(p.x[d][i]))
-        throw RunError(fmt::format(
+        throw InstabilityError(fmt::format(
             "the run went unstable at step {}: particle {} has a non-finite {} coordinate "
             "(reduce the timestep or check for overlapping particles)",
             system.step, p.id[i], kAxisName[d]));

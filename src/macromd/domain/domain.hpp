@@ -1,7 +1,7 @@
 #pragma once
 // The domain step of a rebuild: it makes the owned particles ready for new ghosts and a new
 // neighbour list, in this order:
-//   1. every position must be finite (this is where an unstable run is caught, RunError);
+//   1. every position must be finite (this is where an unstable run is caught, InstabilityError);
 //   2. particles that have left through an open face are removed (and counted in System::lost);
 //   3. coordinates along periodic axes are wrapped into [lo, hi);
 //   4. the owned particles are sorted into the order of the cells of the neighbour grid

@@ -9,6 +9,7 @@
 #include <span>
 
 #include "macromd/core/error.hpp"
+#include "macromd/core/instability_error.hpp"
 
 namespace macromd {
 
@@ -40,7 +41,7 @@ void NeighborList<D>::require_no_missed_pairs(const System<D>& system) const {
     double r2 = 0.0;
     for (int d = 0; d < D; ++d) r2 += std::pow(p.x[d][i] - x_at_build_[d][i], 2);
     if (!(r2 <= skin_ * skin_))
-      throw RunError(fmt::format(
+      throw InstabilityError(fmt::format(
           "the run went unstable at step {}: particle {} moved {:.4g} in one step, more than "
           "half the neighbour skin ({}) (reduce the timestep, or check for overlapping "
           "particles or a tool moving too fast)",

@@ -18,8 +18,8 @@
 #include <utility>
 
 #include "macromd/scenario/overrides.hpp"
-#include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/pair_section.hpp"
+#include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/step_limit.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/sweep_section.hpp"
@@ -937,10 +937,15 @@ class Validator {
       return;
     }
     const TableReader r = root_.sub("output", "[output]");
-    // [output] conventions of the thermo log (observe/thermo.hpp).
-    const Names kThermoNorms = schema_choices("output", "thermo_norm");
-    const Names kThermoComs = schema_choices("output", "thermo_com");
     r.allow_only(kOutputKeys);
+    out.thermo_norm =
+        r.choice("thermo_norm", kThermoNorms, "thermo_norm").value_or(out.thermo_norm);
+    out.thermo_com = r.choice("thermo_com", kThermoComs, "thermo_com").value_or(out.thermo_com);
+    if (r.has("thermo_bodies")) {
+      Names bodies;
+      for (const BodySection& b : scenario_.bodies) bodies.push_back(b.name);
+      out.thermo_bodies = name_list(r, "thermo_bodies", bodies, "body", {});
+    }
     out.thermo = r.integer("thermo").value_or(out.thermo);
     r.check(out.thermo >= 0, "thermo", fmt::format("must be >= 0, got {}", out.thermo),
             "0 logs only the first and last step");
