@@ -2,8 +2,8 @@
 // Damage tracking as a step operation: at the end of every step an observer is due at, the
 // contacts are found and coordination, damage and fragments updated (DamageTracker), which
 // observers read as StepInfo::damage.
-#include "macromd/observe/damage.hpp"
 #include "macromd/integrate/step_operation.hpp"
+#include "macromd/observe/damage.hpp"
 
 namespace macromd {
 

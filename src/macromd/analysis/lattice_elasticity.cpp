@@ -68,9 +68,9 @@ double volume_per_particle(LatticeKind kind, double spacing) {
 
 Sums sums_for(LatticeKind kind, double spacing, const PairParams& pair) {
   if (pair.potential != LennardJones::kName)
-    throw std::invalid_argument(fmt::format(
-        "the lattice sums are those of Lennard-Jones 12/6; potential '{}' has none",
-        pair.potential));
+    throw std::invalid_argument(
+        fmt::format("the lattice sums are those of Lennard-Jones 12/6; potential '{}' has none",
+                    pair.potential));
   return dimension_of(kind) == 2 ? lattice_sums<2>(kind, spacing, pair)
                                  : lattice_sums<3>(kind, spacing, pair);
 }

@@ -5,8 +5,8 @@
 // itself is their group's rule, applied by the integrator.
 #include <vector>
 
-#include "macromd/observe/tool_ledger.hpp"
 #include "macromd/integrate/step_operation.hpp"
+#include "macromd/observe/tool_ledger.hpp"
 
 namespace macromd {
 

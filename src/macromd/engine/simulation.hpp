@@ -12,9 +12,9 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/core/system.hpp"
-#include "macromd/engine/last_good_state.hpp"
 #include "macromd/domain/domain.hpp"
 #include "macromd/domain/halo_exchange.hpp"
+#include "macromd/engine/last_good_state.hpp"
 #include "macromd/engine/phase_timers.hpp"
 #include "macromd/force/force_term.hpp"
 #include "macromd/integrate/leap_frog.hpp"

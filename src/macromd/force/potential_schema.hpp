@@ -1,8 +1,8 @@
 #pragma once
 // What a pair potential declares about its parameters, so that the scenario's [[pair]] table
 // can be read, defaulted and checked without the reader knowing any potential by name
-// (force/potentials.hpp lists the potentials; scenario/pair_section.cpp and setup/build_model.cpp ask
-// it). A potential is a struct with
+// (force/potentials.hpp lists the potentials; scenario/pair_section.cpp and setup/build_model.cpp
+// ask it). A potential is a struct with
 //   kName                    its name in `potential = "..."`
 //   kParameters              its parameters (ParameterSpec below), in the order LAMMPS's
 //                            pair_coeff takes them

@@ -73,8 +73,8 @@ struct SpeciesSection {
 
 // A [[pair]] table (scenario/pair_section.cpp reads it, force/potentials.hpp resolves it).
 struct PairSection {
-  std::string a, b;                // species names
-  std::string potential = "lj";    // a name of force/potentials.hpp
+  std::string a, b;                                        // species names
+  std::string potential = "lj";                            // a name of force/potentials.hpp
   std::vector<std::pair<std::string, double>> parameters;  // as written, in schema order
   bool allow_short_cutoff = false;  // a cutoff inside the repulsive core is meant
   Origin origin;

@@ -7,10 +7,10 @@
 #include <memory>
 #include <vector>
 
-#include "macromd/setup/build_model.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/integrate/step_operation.hpp"
 #include "macromd/scenario/scenario.hpp"
+#include "macromd/setup/build_model.hpp"
 
 namespace macromd {
 
