@@ -18,6 +18,14 @@ if(MACROMD_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${MACROMD_CCACHE})
 endif()
 
+# Distributed runs (src/macromd/parallel/, docs/engine.md): on when MPI is found. Without it the
+# same code builds for one rank.
+find_package(MPI COMPONENTS CXX QUIET)
+option(MACROMD_MPI "Distributed runs through MPI (on by default when MPI is found)" ${MPI_CXX_FOUND})
+if(MACROMD_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -64,6 +72,13 @@ target_link_libraries(macromd PRIVATE PkgConfig::HDF5 PkgConfig::XXHASH)
 file(GLOB MACROMD_VIEW_SOURCES CONFIGURE_DEPENDS src/macromd/app/view/*.cpp)
 set_source_files_properties(${MACROMD_VIEW_SOURCES} PROPERTIES COMPILE_OPTIONS "${HTTPLIB_CFLAGS}")
 target_link_libraries(macromd PRIVATE ${HTTPLIB_LINK_LIBRARIES})
+
+# parallel/communicator.cpp is the only file that includes <mpi.h> and sees MACROMD_HAVE_MPI.
+if(MACROMD_MPI)
+  target_link_libraries(macromd PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(src/macromd/parallel/communicator.cpp
+                              PROPERTIES COMPILE_DEFINITIONS MACROMD_HAVE_MPI=1)
+endif()
 
 add_executable(macromd_cli src/macromd/app/main.cpp)
 set_target_properties(macromd_cli PROPERTIES OUTPUT_NAME macromd)

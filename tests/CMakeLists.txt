@@ -27,6 +27,12 @@ foreach(folder ${TEST_FOLDERS})
     PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endforeach()
 
+# Distributed runs under mpirun, when the build has MPI (else they do not exist, and the serial
+# tests of tests/parallel/ still run).
+if(MACROMD_MPI)
+  add_subdirectory(parallel/mpi)
+endif()
+
 # The folders of src/macromd/ include each other only in the order docs/architecture.md gives
 # (## Layers); the self-test shows the check fails on an upward include and a cycle.
 add_test(NAME layering COMMAND /usr/bin/python3

@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/distributed_run.hpp"
 #include "macromd/app/memory_estimate.hpp"
 #include "macromd/app/outputs.hpp"
 #include "macromd/app/progress.hpp"
@@ -30,8 +32,40 @@ std::size_t engine_bytes(const Simulation<D>& sim) {
   return bytes;
 }
 
+// The decomposition a run on `ranks` ranks would have: its grid, each sub-domain and how many
+// particles start in it (the table for up to 64 ranks), and the imbalance max/mean.
 template <int D>
-int check_scenario(const Scenario& scenario, const CommonOptions& options) {
+void print_decomposition(const System<D>& system, double skin, int ranks,
+                         const std::string& processors) {
+  const std::array<int, D> dims = processor_dims(system, skin, ranks, processors);
+  const double range = system.pairs.max_cutoff() + skin;
+  const ProcessorGrid<D> grid = make_processor_grid<D>(system.box, dims, 0, range);
+  std::vector<std::int64_t> count(ranks, 0);
+  const auto& p = system.particles;
+  for (std::size_t i = 0; i < p.n_local(); ++i) ++count[grid.owner_of(p.position(i))];
+  std::string size;
+  for (int d = 0; d < D; ++d)
+    size += fmt::format("{}{:.6g}", d ? " x " : "", system.box.length(d) / dims[d]);
+  fmt::print("processor grid for {} ranks: {} (sub-domains {}, cutoff + skin {})\n", ranks,
+             format_dims<D>(dims), size, range);
+  const std::int64_t most = *std::max_element(count.begin(), count.end());
+  const std::int64_t least = *std::min_element(count.begin(), count.end());
+  const double mean = static_cast<double>(p.n_local()) / ranks;
+  fmt::print("particles per rank: min {}, max {}, mean {:.6g}, imbalance max/mean {:.3f}\n", least,
+             most, mean, mean > 0 ? most / mean : 1.0);
+  if (ranks > 64) return;
+  fmt::print("  {:>5} {:>12} {:>12}\n", "rank", "grid cell", "particles");
+  for (int r = 0; r < ranks; ++r) {
+    const std::array<int, D> c = grid.coords_of(r);
+    std::string cell;
+    for (int d = 0; d < D; ++d) cell += fmt::format("{}{}", d ? "," : "", c[d]);
+    fmt::print("  {:>5} {:>12} {:>12}\n", r, "(" + cell + ")", count[r]);
+  }
+}
+
+template <int D>
+int check_scenario(const Scenario& scenario, const CommonOptions& options, int ranks,
+                   const std::string& processors) {
   validate_outputs(scenario);
   const MemoryEstimate estimate = estimate_memory<D>(scenario);
   const std::optional<MemoryLimit> limit = memory_limit(options.max_memory);
@@ -80,7 +114,16 @@ int check_scenario(const Scenario& scenario, const CommonOptions& options) {
                  pairs.species()[b].name, pairs(a, b).epsilon, pairs(a, b).sigma,
                  pairs(a, b).cutoff);
 
+  if (ranks > 0) print_decomposition(system, model.settings.skin, ranks, processors);
+
   Simulation<D> sim = make_simulation(std::move(model), scenario);
+  if (ranks > 1) {
+    try {
+      require_distributable(sim);
+    } catch (const InputError& e) {
+      fmt::print("on {} ranks: refused: {}\n", ranks, e.what());
+    }
+  }
   // Each stage as its step operations describe their settings in it.
   fmt::print("stages:\n");
   for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
@@ -113,9 +156,11 @@ int check_scenario(const Scenario& scenario, const CommonOptions& options) {
 
 }  // namespace
 
-int check_command(const CommonOptions& options) {
+int check_command(const CommonOptions& options, int ranks, const std::string& processors) {
   const Scenario scenario = load_with_overrides(options);
-  return with_dimension(scenario, [&]<int D>() { return check_scenario<D>(scenario, options); });
+  return with_dimension(scenario, [&]<int D>() {
+    return check_scenario<D>(scenario, options, ranks, processors);
+  });
 }
 
 }  // namespace macromd

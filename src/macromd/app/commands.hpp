@@ -21,6 +21,7 @@ struct RunOptions : CommonOptions {
   bool force = false;
   bool quiet = false;
   std::string command_line;
+  std::string processors;  // --processors PxQ[xR]: the processor grid of a run on several ranks
 };
 
 struct RenderOptions {  // `macromd render RUN_DIR ...` (app/render_command.cpp)
@@ -43,7 +44,9 @@ int from_lammps_command(const FromLammpsOptions& options);
 // The body of `run` for a scenario already read (options.scenario and .sets are not looked at):
 // what `sweep` calls once per value.
 int run_loaded_scenario(const Scenario& scenario, const RunOptions& options);
-int check_command(const CommonOptions& options);
+// `ranks` > 0: also the processor grid and particles per rank of a run on that many ranks
+// (`processors` overrides the grid, as run's --processors).
+int check_command(const CommonOptions& options, int ranks = 0, const std::string& processors = {});
 int init_command(const CommonOptions& options, const std::string& out_file);
 // `macromd units`: the SI map of the scenario's [units]; `sizes` are particle counts for the
 // scaling table (empty: N/4, N, 4N, 16N).

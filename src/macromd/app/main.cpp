@@ -17,6 +17,7 @@
 #include "macromd/force/lennard_jones.hpp"
 #include "macromd/force/pair_force.hpp"
 #include "macromd/io/thermo_log.hpp"
+#include "macromd/parallel/communicator.hpp"
 #include "macromd/scene/liquid.hpp"
 #include "macromd/version.hpp"
 
@@ -46,6 +47,9 @@ int run_demo(int cells, std::int64_t steps, std::int64_t interval) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun or srun, MPI starts here; errors every rank finds alike are told by rank 0.
+  const MpiSession mpi(argc, argv);
+  const bool speaks = Communicator::world().root();
   ignore_file_size_signal();  // a file-size limit becomes a write error naming the file
   CLI::App app{"macromd: macro-scale molecular dynamics with quasi-particles"};
   app.set_version_flag("--version", fmt::format("macromd {} ({})", kVersion, kGitCommit));
@@ -83,6 +87,17 @@ int main(int argc, char** argv) {
                     "replace an existing run directory that macromd made and no live run holds "
                     "(a folder of yours is never deleted)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing but errors");
+  run_cmd->add_option("--processors", run.processors,
+                      "processor grid of a run on several MPI ranks, PxQ or PxQxR (default: the "
+                      "grid of least halo surface)");
+  int check_ranks = 0;
+  std::string check_processors;
+  check_cmd
+      ->add_option("--ranks", check_ranks,
+                   "also show the processor grid and particles per rank for this many MPI ranks")
+      ->check(CLI::Range(1, 1 << 20));
+  check_cmd->add_option("--processors", check_processors,
+                        "processor grid for --ranks, PxQ or PxQxR (default: least halo surface)");
   init_cmd->add_option("--out", init_out, "output file (.extxyz)")->required();
 
   CommonOptions units;
@@ -194,8 +209,13 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    if (Communicator::world().size() > 1 && !*run_cmd)
+      throw InputError(fmt::format("only `macromd run` runs on several MPI ranks ({} here)",
+                                   Communicator::world().size()),
+                       {}, "run other commands without mpirun; `macromd check --ranks N` shows "
+                           "the decomposition of N ranks");
     if (*run_cmd) return run_command(run);
-    if (*check_cmd) return check_command(check);
+    if (*check_cmd) return check_command(check, check_ranks, check_processors);
     if (*init_cmd) return init_command(init, init_out);
     if (*units_cmd) return units_command(units, unit_sizes);
     if (*render_cmd) return render_command(render);
@@ -214,12 +234,12 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cout.flush();
     std::fflush(stdout);
-    std::cerr << "error: " << e.formatted() << "\n";
+    if (speaks) std::cerr << "error: " << e.formatted() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cout.flush();
     std::fflush(stdout);
-    std::cerr << "error: " << e.what() << "\n";
+    if (speaks) std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
   return 0;

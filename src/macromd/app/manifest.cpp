@@ -54,6 +54,10 @@ std::string manifest_json(const Manifest& m) {
                   {"mass_density_kg_per_m3", u.mass_density()}};
     if (u.dimension == 2) j["units"]["thickness_m"] = u.thickness;
   }
+  if (m.ranks > 1) {
+    j["ranks"] = m.ranks;
+    j["processors"] = m.processors;
+  }
   if (!m.timings.empty()) {
     nlohmann::ordered_json t = nlohmann::ordered_json::object();
     for (const auto& [phase, seconds] : m.timings) t[phase] = seconds;

@@ -38,6 +38,10 @@ struct Manifest {
   // Wall-clock seconds per phase of the step (engine/phase_timers.hpp), written as "timings"
   // when the run has ended.
   std::vector<std::pair<std::string, double>> timings;
+  // MPI ranks of the run and their grid ("2x1"), written as "ranks" and "processors" when the
+  // run had more than one.
+  int ranks = 1;
+  std::string processors;
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);

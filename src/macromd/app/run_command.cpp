@@ -5,10 +5,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <exception>
+#include <optional>
 #include <filesystem>
 #include <iostream>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/distributed_run.hpp"
 #include "macromd/app/field_outputs.hpp"
 #include "macromd/app/manifest.hpp"
 #include "macromd/app/memory_estimate.hpp"
@@ -74,6 +77,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   auto term_energies = std::make_shared<TermEnergies>();  // the thermo's per-term columns
   model.forces.record_term_energies(term_energies);
   Simulation<D> sim = make_simulation(std::move(model), scenario);
+  // On several ranks (mpirun, srun) every rank has built the whole model alike, so what it
+  // refuses here every rank refuses; rank 0 alone says so (main) and writes the run directory.
+  const Communicator& comm = Communicator::world();
+  std::optional<ProcessorGrid<D>> grid;
+  if (comm.size() > 1) grid = distribute_simulation(sim, comm, options.processors);
   // The last input checks: nothing is written before they pass.
   prepare_from_scenario(sim, scenario);
   const std::optional<UnitsReport> units = scenario_units(scenario);
@@ -85,19 +93,27 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   std::vector<std::string> inputs = {scenario.file};
   for (const BodySection& body : scenario.bodies)
     if (body.import) inputs.push_back(body.import->resolved_file);
-  if (const int signal_number = stop_requested()) {
+  if (const int signal_number = grid ? 0 : stop_requested()) {
     std::cerr << "interrupted by " << signal_name(signal_number)
               << " before the run started; nothing was written\n";
     return 128 + signal_number;
   }
-  const RunDirectory held =
-      RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs);
+  // Rank 0 creates the run directory and its outputs; if it cannot, every rank ends with its
+  // status (the others say nothing).
+  std::optional<RunDirectory> held;
+  Manifest manifest;
+  Progress<D>* progress = nullptr;
+  const std::int64_t last_step = sim.system().step + scenario.total_steps();
   const auto in_dir = [&dir](const char* file) {
     return (std::filesystem::path(dir) / file).string();
   };
+  int setup_status = 0;
+  std::exception_ptr setup_error;
+  try {
+    if (comm.root()) {
+  held.emplace(RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs));
   write_file_atomically(in_dir("scenario.resolved.toml"), to_resolved_toml(scenario));
 
-  Manifest manifest;
   manifest.scenario_file = scenario.file;
   manifest.command_line = options.command_line;
   manifest.name = scenario.simulation.name;
@@ -111,11 +127,13 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (units) manifest.units = units->units;
   manifest.thermo_norm = scenario.output.thermo_norm;
   manifest.thermo_com = scenario.output.thermo_com;
+  if (grid) {
+    manifest.ranks = comm.size();
+    manifest.processors = format_dims<D>(grid->dims);
+  }
   write_manifest(in_dir("manifest.json"), manifest);
 
-  const std::int64_t last_step = sim.system().step + scenario.total_steps();
   const bool terminal = isatty(fileno(stderr)) != 0;
-  Progress<D>* progress = nullptr;
   if (!options.quiet) {
     auto p =
         std::make_unique<Progress<D>>(stderr, terminal, sim.system().step, scenario.total_steps());
@@ -153,30 +171,66 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   sim.add_observer(std::move(thermo));
 
   if (!options.quiet)
-    fmt::print("{}: {}D, {} particles, {} steps in {} stage(s), {} thread(s) -> {}\n",
+    fmt::print("{}: {}D, {} particles, {} steps in {} stage(s), {} thread(s){} -> {}\n",
                scenario.simulation.name, D, particles, scenario.total_steps(),
-               scenario.stages.size(), manifest.threads, dir);
+               scenario.stages.size(), manifest.threads,
+               grid ? fmt::format(", {} ranks ({})", comm.size(), format_dims<D>(grid->dims)) : "",
+               dir);
   std::fflush(stdout);
+    }
+  } catch (const InputError&) {
+    if (!grid) throw;
+    setup_status = 2;
+    setup_error = std::current_exception();
+  } catch (const std::exception&) {
+    if (!grid) throw;
+    setup_status = 1;
+    setup_error = std::current_exception();
+  }
+  if (grid) {
+    std::int64_t status = setup_status;
+    comm.max_in_place({&status, 1});
+    if (setup_error) std::rethrow_exception(setup_error);  // rank 0 says why (main)
+    if (status != 0) return static_cast<int>(status);
+  }
 
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t first_step = sim.system().step;
+  // Every rank stops at the same step when any was asked to (mpirun forwards the signals).
+  const auto agreed_stop = [&]() -> int {
+    if (!grid) return stop_requested();
+    std::int64_t signal_number = stop_requested();
+    comm.max_in_place({&signal_number, 1});
+    return static_cast<int>(signal_number);
+  };
   int status = 0;
   try {
-    sim.setup();
-    for (std::size_t k = 0; k < scenario.stages.size() && !stop_requested(); ++k) {
-      sim.begin_stage(k);  // each step operation takes its settings of the stage
-      sim.run(scenario.stages[k].steps);
-    }
-    if (const int signal_number = stop_requested()) {
-      // Outputs stay as they are (every line and frame so far is flushed; growing files keep
-      // their .part names), so the directory shows truthfully how far the run came.
-      manifest.status = "interrupted";
-      manifest.error = fmt::format("stopped by {} at step {} of {}", signal_name(signal_number),
-                                   sim.system().step, last_step);
-      status = 128 + signal_number;
-    } else {
-      sim.finish();
-      manifest.status = "completed";
+    try {
+      sim.setup();
+      for (std::size_t k = 0; k < scenario.stages.size() && !agreed_stop(); ++k) {
+        sim.begin_stage(k);  // each step operation takes its settings of the stage
+        sim.run(scenario.stages[k].steps);
+      }
+      if (const int signal_number = agreed_stop()) {
+        // Outputs stay as they are (every line and frame so far is flushed; growing files keep
+        // their .part names), so the directory shows truthfully how far the run came.
+        manifest.status = "interrupted";
+        manifest.error = fmt::format("stopped by {} at step {} of {}",
+                                     signal_name(signal_number), sim.system().step, last_step);
+        status = 128 + signal_number;
+      } else {
+        sim.finish();
+        manifest.status = "completed";
+      }
+    } catch (const std::exception& e) {
+      if (!grid) throw;
+      // One rank failed while the others may wait for it in a collective: it says why and ends
+      // them all (MPI_Abort) with the status a serial run would have.
+      const bool unstable = dynamic_cast<const InstabilityError*>(&e) != nullptr;
+      std::cerr << fmt::format("error on rank {} of {} at step {}: {}\n", comm.rank(),
+                               comm.size(), sim.system().step, e.what());
+      std::cerr.flush();
+      comm.abort(unstable ? kUnstable : kFailed);
     }
   } catch (const InstabilityError& e) {
     manifest.status = "unstable";
@@ -187,6 +241,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     manifest.error = e.what();
     status = kFailed;
   }
+  if (!comm.root()) return status;
   if (status != 0 && progress) progress->clear_line();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

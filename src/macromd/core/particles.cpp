@@ -67,6 +67,19 @@ void Particles<D>::add_ghost(std::size_t source, const Vec<D>& shift) {
 }
 
 template <int D>
+void Particles<D>::add_ghost(const Vec<D>& r, const Vec<D>& u, int species_index,
+                             std::int64_t global_id, int group_index) {
+  for (int d = 0; d < D; ++d) {
+    x[d].push_back(r[d]);
+    v[d].push_back(u[d]);
+  }
+  species.push_back(species_index);
+  id.push_back(global_id);
+  group.push_back(group_index);
+  new_layout();
+}
+
+template <int D>
 void Particles<D>::add_far_ghost(const Vec<D>& r) {
   for (int d = 0; d < D; ++d) {
     x[d].push_back(r[d]);

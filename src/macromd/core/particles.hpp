@@ -69,6 +69,9 @@ class Particles {
   void clear_ghosts();
   // Appends a ghost copy of particle `source` (owned or ghost) displaced by `shift`.
   void add_ghost(std::size_t source, const Vec<D>& shift);
+  // Appends a ghost received from another rank (parallel/rank_halo.hpp).
+  void add_ghost(const Vec<D>& r, const Vec<D>& u, int species_index, std::int64_t global_id,
+                 int group_index);
   // Appends a ghost that is no particle's copy, placed at `r` far outside the box: neighbour
   // tables pad their rows with it, so that padded entries fail the cutoff test.
   void add_far_ghost(const Vec<D>& r);

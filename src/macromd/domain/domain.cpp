@@ -36,6 +36,12 @@ std::int64_t Domain<D>::update(System<D>& system) {
   require_finite_positions(system);
   last_removed_ = remove_escaped(system);
   wrap_periodic_axes(system);
+  if (migration_) {
+    const std::int64_t all = migration_->total(last_removed_);  // remove_escaped added ours
+    system.lost += all - last_removed_;
+    last_removed_ = all;
+    migration_->migrate(system.particles, system.box);
+  }
   sort_in_cell_order(system);
   return last_removed_;
 }

@@ -7,11 +7,14 @@
 //   4. the owned particles are sorted into the order of the cells of the neighbour grid
 //      (domain/cell_grid.hpp), so that neighbours lie close in memory.
 // Steps 2 and 4 change indices; Particles::layout_epoch announces it to every cache of indices.
-// With MPI this is also where particles migrate to the rank that owns their new position.
+// On several ranks, particles migrate to the rank that owns their new position between 3 and 4
+// (domain/migration.hpp), and the count of removed particles is the total over the ranks.
 #include <cstdint>
+#include <memory>
 
 #include "macromd/core/system.hpp"
 #include "macromd/domain/cell_grid.hpp"
+#include "macromd/domain/migration.hpp"
 
 namespace macromd {
 
@@ -28,7 +31,10 @@ class Domain {
   // particles were removed.
   std::int64_t update(System<D>& system);
 
-  // Particles removed through open faces by the last update.
+  // Makes the domain step one of a run over several ranks (none: the serial step).
+  void set_migration(std::unique_ptr<Migration<D>> migration) { migration_ = std::move(migration); }
+
+  // Particles removed through open faces by the last update (on all ranks).
   [[nodiscard]] std::int64_t last_removed() const { return last_removed_; }
 
  private:
@@ -38,6 +44,7 @@ class Domain {
   std::int64_t last_removed_ = 0;
   CellGrid<D> grid_;
   std::vector<std::uint32_t> order_;
+  std::unique_ptr<Migration<D>> migration_;
 };
 
 }  // namespace macromd

@@ -8,6 +8,8 @@
 #include "macromd/core/error.hpp"
 #include "macromd/core/stop_request.hpp"
 #include "macromd/domain/periodic_halo.hpp"
+#include "macromd/parallel/rank_halo.hpp"
+#include "macromd/parallel/rank_migration.hpp"
 
 namespace macromd {
 
@@ -100,6 +102,53 @@ void validate_start_distances(const System<D>& system, const NeighborList<D>& ne
 }
 
 template <int D>
+void Simulation<D>::distribute(const Communicator& comm, const ProcessorGrid<D>& grid) {
+  comm_ = &comm;
+  grid_ = grid;
+  domain_.set_migration(std::make_unique<RankMigration<D>>(comm, grid));
+  halo_ = std::make_unique<RankHalo<D>>(comm, grid);
+}
+
+template <int D>
+Simulation<D>::Due Simulation<D>::agreed_due_at(std::int64_t step) const {
+  Due due = due_at(step);
+  if (!comm_) return due;
+  std::int64_t flags[2] = {due.any, due.state};
+  comm_->max_in_place(flags);
+  return {flags[0] != 0, flags[1] != 0};
+}
+
+template <int D>
+bool Simulation<D>::stop_now() const {
+  if (!comm_) return stop_requested() != 0;
+  return comm_->any(stop_requested() != 0);
+}
+
+// A pair too close at start may lie on one rank only: the first rank that finds one tells every
+// rank, and all throw the same error, which rank 0 reports.
+template <int D>
+void Simulation<D>::validate_start_distances_on_all_ranks() const {
+  std::vector<std::byte> bytes;
+  try {
+    validate_start_distances(system_, neighbors_, settings_);
+  } catch (const CloseStartError& e) {
+    const std::string text = fmt::format("{}\n{}\n{}\n{}", e.first, e.second, e.hint(), e.what());
+    bytes = bytes_of(text);
+  }
+  const int first = comm_->min(bytes.empty() ? comm_->size() : comm_->rank());
+  if (first == comm_->size()) return;
+  comm_->broadcast(bytes, first);
+  std::string text = string_of(bytes);
+  std::string fields[3];
+  for (std::string& f : fields) {
+    const std::size_t end = text.find('\n');
+    f = text.substr(0, end);
+    text.erase(0, end + 1);
+  }
+  throw CloseStartError(text, fields[2], std::stoll(fields[0]), std::stoll(fields[1]));
+}
+
+template <int D>
 Simulation<D>::Due Simulation<D>::due_at(std::int64_t step) const {
   Due due;
   for (const auto& o : observers_) {
@@ -180,9 +229,10 @@ void Simulation<D>::update_neighbors() {
     const auto timer = timers_.time(Phase::kNeighbor);
     stale = neighbors_.stale(system_);
   }
-  if (!stale) {
+  if (!stale || comm_) {
     const auto timer = timers_.time(Phase::kDomain);
-    stale = domain_.needs_update(system_);
+    stale = stale || domain_.needs_update(system_);
+    if (comm_) stale = comm_->any(stale);  // every rank rebuilds, or none
   }
   if (stale) {
     rebuild_neighbors();
@@ -200,8 +250,29 @@ void Simulation<D>::compute_forces(bool tally) {
 }
 
 template <int D>
+void Simulation<D>::notify_gathered(std::int64_t last_step, bool with_state) {
+  if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
+  gather_system(*comm_, system_, velocity_scratch_, gathered_);
+  if (TermEnergies* terms = forces_.term_energies(); terms && with_state) {
+    std::vector<double> energies;
+    for (const TermEnergy& t : *terms) energies.push_back(t.energy);
+    sum_on_root(*comm_, energies);
+    for (std::size_t k = 0; k < terms->size(); ++k) (*terms)[k].energy = energies[k];
+  }
+  if (!comm_->root()) return;
+  StepInfo<D> info{settings_.dt, &gathered_.velocity, neighbors_.rebuilds(), last_step};
+  for (const auto& op : operations_) op->publish(info);
+  for (const auto& o : observers_)
+    if (o->due(system_.step)) o->observe(gathered_.system, info);
+}
+
+template <int D>
 void Simulation<D>::notify(std::int64_t last_step, bool with_state) {
   const auto timer = timers_.time(Phase::kObservers);
+  if (comm_) {
+    notify_gathered(last_step, with_state);
+    return;
+  }
   if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
   StepInfo<D> info{settings_.dt, &velocity_scratch_, neighbors_.rebuilds(), last_step};
   for (const auto& op : operations_) op->publish(info);
@@ -213,9 +284,13 @@ template <int D>
 void Simulation<D>::prepare() {
   if (prepared_) return;
   validate_setup(system_, settings_);
+  if (grid_) keep_owned(system_.particles, *grid_);
   integrator_.set_clock_origin(system_.step, system_.time);
   rebuild_neighbors();
-  validate_start_distances(system_, neighbors_, settings_);
+  if (comm_)
+    validate_start_distances_on_all_ranks();
+  else
+    validate_start_distances(system_, neighbors_, settings_);
   compute_forces(true);  // tallied: step 0 may be observed
   {
     const auto timer = timers_.time(Phase::kOperations);
@@ -231,7 +306,7 @@ template <int D>
 void Simulation<D>::setup() {
   if (ready_) return;
   prepare();
-  const Due due = due_at(system_.step);
+  const Due due = agreed_due_at(system_.step);
   run_hook(kEndOfStep, due.any);  // explosions due at step 0; analyses of it
   if (due.any) notify(system_.step, due.state);
   ready_ = true;
@@ -244,7 +319,7 @@ template <int D>
 void Simulation<D>::run(std::int64_t steps) {
   if (!ready_) setup();
   const std::int64_t last = system_.step + steps;
-  while (system_.step < last && !stop_requested()) {
+  while (system_.step < last && !stop_now()) {
     {
       const auto timer = timers_.time(Phase::kIntegrate);
       integrator_.kick_and_drift(system_);  // v(n+1/2) from F(n), group rules; r(n+1)
@@ -256,7 +331,7 @@ void Simulation<D>::run(std::int64_t steps) {
     }
     run_hook(kAfterIntegrate, false);  // rescaling thermostat
     update_neighbors();                // domain, halo and list if stale; else ghosts follow
-    const Due due = due_at(system_.step);
+    const Due due = agreed_due_at(system_.step);
     compute_forces(due.state);       // F(n+1); energies and virials if observed
     run_hook(kAfterForce, due.any);  // Langevin forces; books of walls and tools
     run_hook(kEndOfStep, due.any);   // explosions; damage
@@ -266,6 +341,11 @@ void Simulation<D>::run(std::int64_t steps) {
 
 template <int D>
 void Simulation<D>::finish() {
+  if (comm_) {
+    gather_system(*comm_, system_, velocity_scratch_, gathered_);
+    for (const auto& o : observers_) o->finish(gathered_.system);
+    return;
+  }
   for (const auto& o : observers_) o->finish(system_);
 }
 

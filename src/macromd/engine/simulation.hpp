@@ -7,6 +7,7 @@
 // it (integrate/step_operation.hpp).
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@
 #include "macromd/integrate/step_operation.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
 #include "macromd/observe/observer.hpp"
+#include "macromd/parallel/communicator.hpp"
+#include "macromd/parallel/gather.hpp"
+#include "macromd/parallel/processor_grid.hpp"
 
 namespace macromd {
 
@@ -54,6 +58,14 @@ class Simulation {
   // Lets every observer complete its files.
   void finish();
 
+  // Makes this one rank of a run over comm's ranks, cut by `grid` (parallel/): before prepare(),
+  // on every rank, with the same whole system. prepare() keeps the particles this rank owns;
+  // the domain step migrates them, the halo step exchanges ghosts with the neighbouring ranks,
+  // the decisions of a step (rebuild, stop, observe) are taken together, and observers (added
+  // on rank 0 only) see the whole system gathered in id order (parallel/gather.hpp).
+  void distribute(const Communicator& comm, const ProcessorGrid<D>& grid);
+  [[nodiscard]] bool distributed() const { return comm_ != nullptr; }
+
   // Adds a step operation; its hooks run after those of the operations added before it.
   void add_operation(std::unique_ptr<StepOperation<D>> operation);
   // Stage `stage` (from 0) begins: every operation takes its settings for it.
@@ -77,6 +89,12 @@ class Simulation {
     bool state = false;  // and one of them needs energies and velocities
   };
   [[nodiscard]] Due due_at(std::int64_t step) const;
+  // due_at() as rank 0's observers see it (on every rank).
+  [[nodiscard]] Due agreed_due_at(std::int64_t step) const;
+  // Whether the run stops here: a stop request on any rank.
+  [[nodiscard]] bool stop_now() const;
+  void validate_start_distances_on_all_ranks() const;
+  void notify_gathered(std::int64_t last_step, bool with_state);
   [[nodiscard]] StepContext<D> context(bool observed) const;
   // The domain, halo and neighbour phases when the list is stale; else the ghosts follow.
   void update_neighbors();
@@ -100,6 +118,9 @@ class Simulation {
   bool prepared_ = false;
   bool ready_ = false;
   LastGoodState<D> last_good_;
+  const Communicator* comm_ = nullptr;  // set by distribute()
+  std::optional<ProcessorGrid<D>> grid_;
+  GatheredSystem<D> gathered_;  // rank 0's view for observers
 };
 
 // Two particles that start too close, by global id: an InputError that callers who know where

@@ -30,6 +30,7 @@ class ForceField {
   [[nodiscard]] const std::vector<std::unique_ptr<ForceTerm<D>>>& terms() const { return terms_; }
   // Where tally steps record each term's energy (shared with the thermo log); none: not kept.
   void record_term_energies(std::shared_ptr<TermEnergies> out) { term_energies_ = std::move(out); }
+  [[nodiscard]] TermEnergies* term_energies() const { return term_energies_.get(); }
 
  private:
   std::vector<std::unique_ptr<ForceTerm<D>>> terms_;

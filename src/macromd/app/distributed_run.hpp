@@ -1,0 +1,30 @@
+#pragma once
+// What `macromd run` does differently on several ranks (docs/engine.md, "Distributed runs"):
+// it refuses the scenarios that use what is not distributed yet, before any work and on every
+// rank alike, and chooses the processor grid (or takes --processors).
+#include <array>
+#include <string>
+
+#include "macromd/engine/simulation.hpp"
+#include "macromd/parallel/communicator.hpp"
+#include "macromd/parallel/processor_grid.hpp"
+
+namespace macromd {
+
+// Throws InputError naming the first feature of `sim` that a run over several ranks cannot do
+// yet (bonds, walls, fixed or kinematic groups, step operations other than Langevin).
+template <int D>
+void require_distributable(const Simulation<D>& sim);
+
+// The processor dims for `ranks`: `processors` ("PxQ[xR]") if given, else the grid of least
+// halo surface. Throws InputError if the box cannot be cut so.
+template <int D>
+[[nodiscard]] std::array<int, D> processor_dims(const System<D>& system, double skin, int ranks,
+                                                const std::string& processors);
+
+// Sets `sim` up as this rank of comm's ranks; returns the grid.
+template <int D>
+ProcessorGrid<D> distribute_simulation(Simulation<D>& sim, const Communicator& comm,
+                                       const std::string& processors);
+
+}  // namespace macromd
