@@ -32,6 +32,11 @@ endforeach()
 if(MACROMD_MPI)
   add_subdirectory(parallel/mpi)
 endif()
+add_test(NAME Parallel.CheckRanks
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/parallel/check_ranks_test.py
+          $<TARGET_FILE:macromd_cli> ${CMAKE_CURRENT_SOURCE_DIR}/parallel/data)
+set_tests_properties(Parallel.CheckRanks PROPERTIES TIMEOUT 120
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 
 # The folders of src/macromd/ include each other only in the order docs/architecture.md gives
 # (## Layers); the self-test shows the check fails on an upward include and a cycle.

@@ -12,7 +12,7 @@ InputError not_distributed(const std::string& what) {
       fmt::format("this scenario uses {}, which runs over several MPI ranks cannot do yet "
                   "(docs/engine.md, Distributed runs)",
                   what),
-      {}, "run it on one rank (without mpirun, or mpirun -np 1)");
+      {}, "run it on one rank: without mpirun, or with mpirun -np 1");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
    how many ranks ran.
 2. Bad input: 4 ranks for a box that takes 3, and a bonded scenario (bonds are not
    distributed yet), must exit 2 within the timeout, with the message printed once (rank 0).
+3. A run that goes unstable on 2 ranks ends every rank with status 3 within the timeout.
 """
 import argparse
 import csv
@@ -147,6 +148,16 @@ def main():
               f"{scenario} on 4 ranks: expected one error naming '{expect}', got: {r.stderr!r}")
         check(not os.path.exists(out), f"{scenario} on 4 ranks: a run directory was written")
         print(f"{scenario} on 4 ranks refused: {r.stderr.strip()}")
+
+    # A rank that fails during the run ends every rank, with the serial status of the failure.
+    out = os.path.join(args.out, "unstable-np2")
+    r = run(mpirun + ["2", args.binary, "run", os.path.join(args.data, "unstable.toml"), "--out",
+                      out, "--quiet"])
+    if r is not None:
+        check(r.returncode == 3, f"unstable on 2 ranks: exit {r.returncode}, expected 3")
+        check("error on rank" in r.stderr and "went unstable" in r.stderr,
+              f"unstable on 2 ranks: no message naming the rank: {r.stderr!r}")
+        print(f"unstable on 2 ranks ended with status {r.returncode}")
 
     if failures:
         print(f"{len(failures)} failure(s)")
