@@ -158,9 +158,8 @@ int check_scenario(const Scenario& scenario, const CommonOptions& options, int r
 
 int check_command(const CommonOptions& options, int ranks, const std::string& processors) {
   const Scenario scenario = load_with_overrides(options);
-  return with_dimension(scenario, [&]<int D>() {
-    return check_scenario<D>(scenario, options, ranks, processors);
-  });
+  return with_dimension(
+      scenario, [&]<int D>() { return check_scenario<D>(scenario, options, ranks, processors); });
 }
 
 }  // namespace macromd

@@ -26,9 +26,8 @@ void require_distributable(const Simulation<D>& sim) {
     throw not_distributed(fmt::format("analytic walls ('{}')", system.walls.front().name));
   for (const Group<D>& g : system.groups)
     if (g.motion != Motion::kFree)
-      throw not_distributed(fmt::format("a {} group ('{}')",
-                                        g.motion == Motion::kFixed ? "fixed" : "kinematic",
-                                        g.name));
+      throw not_distributed(fmt::format(
+          "a {} group ('{}')", g.motion == Motion::kFixed ? "fixed" : "kinematic", g.name));
   for (const auto& op : sim.operations()) {
     // Langevin forces are per particle and keyed by id; the tools' books have nothing to keep
     // without fixed or kinematic groups. Everything else needs sums over all ranks.
@@ -37,7 +36,7 @@ void require_distributable(const Simulation<D>& sim) {
     throw not_distributed(name == "velocity_rescale" ? std::string("a rescaling thermostat")
                           : name == "explosions"     ? std::string("explosions")
                           : name == "damage"         ? std::string("damage or fragment outputs")
-                                                     : fmt::format("the step operation '{}'", name));
+                                             : fmt::format("the step operation '{}'", name));
   }
 }
 

@@ -212,8 +212,9 @@ int main(int argc, char** argv) {
     if (Communicator::world().size() > 1 && !*run_cmd)
       throw InputError(fmt::format("only `macromd run` runs on several MPI ranks ({} here)",
                                    Communicator::world().size()),
-                       {}, "run other commands without mpirun; `macromd check --ranks N` shows "
-                           "the decomposition of N ranks");
+                       {},
+                       "run other commands without mpirun; `macromd check --ranks N` shows "
+                       "the decomposition of N ranks");
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check, check_ranks, check_processors);
     if (*init_cmd) return init_command(init, init_out);

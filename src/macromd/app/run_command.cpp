@@ -5,10 +5,9 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <exception>
-#include <optional>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "macromd/app/commands.hpp"
 #include "macromd/app/distributed_run.hpp"
@@ -67,8 +66,61 @@ std::string phase_table(const PhaseTimers& timers) {
   return table;
 }
 
+// Whether every rank stops here (a signal on any; mpirun forwards them to all).
+int agreed_stop(const Communicator& comm, bool distributed) {
+  if (!distributed) return stop_requested();
+  std::int64_t signal_number = stop_requested();
+  comm.max_in_place({&signal_number, 1});
+  return static_cast<int>(signal_number);
+}
+
+// A rank that fails during a run over several ranks, while the others may wait for it in a
+// collective: it says why and ends them all (MPI_Abort) with the status a serial run would have.
 template <int D>
-int run_scenario(const Scenario& scenario, const RunOptions& options) {
+[[noreturn]] void end_every_rank(const Communicator& comm, const Simulation<D>& sim,
+                                 const std::exception& e) {
+  const bool unstable = dynamic_cast<const InstabilityError*>(&e) != nullptr;
+  std::cerr << fmt::format("error on rank {} of {} at step {}: {}\n", comm.rank(), comm.size(),
+                           sim.system().step, e.what());
+  std::cerr.flush();
+  comm.abort(unstable ? kUnstable : kFailed);
+}
+
+// Rank 0 of a run over several ranks tells the others whether it could create the run
+// directory and outputs (status 0), or with which status it fails (it says why; main).
+struct OutputsAgreement {
+  const Communicator* comm = nullptr;  // set while the others wait
+  void tell(int status) {
+    if (!comm) return;
+    std::int64_t s = status;
+    comm->max_in_place({&s, 1});
+    comm = nullptr;
+  }
+};
+
+// A rank other than 0 of a run over several ranks: the same collective steps as rank 0's run,
+// without outputs.
+template <int D>
+int follow_run(Simulation<D>& sim, const Scenario& scenario, const Communicator& comm) {
+  std::int64_t outputs = 0;
+  comm.max_in_place({&outputs, 1});
+  if (outputs != 0) return static_cast<int>(outputs);
+  try {
+    sim.setup();
+    for (std::size_t k = 0; k < scenario.stages.size() && !agreed_stop(comm, true); ++k) {
+      sim.begin_stage(k);
+      sim.run(scenario.stages[k].steps);
+    }
+    if (const int signal_number = agreed_stop(comm, true)) return 128 + signal_number;
+    sim.finish();
+  } catch (const std::exception& e) {
+    end_every_rank(comm, sim, e);
+  }
+  return 0;
+}
+
+template <int D>
+int run_scenario(const Scenario& scenario, const RunOptions& options, OutputsAgreement& agreement) {
   const StopSignals stop_signals;  // SIGINT, SIGTERM: stop at a step boundary
   validate_outputs(scenario);
   require_memory(estimate_memory<D>(scenario), memory_limit(options.max_memory));
@@ -77,13 +129,15 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   auto term_energies = std::make_shared<TermEnergies>();  // the thermo's per-term columns
   model.forces.record_term_energies(term_energies);
   Simulation<D> sim = make_simulation(std::move(model), scenario);
-  // On several ranks (mpirun, srun) every rank has built the whole model alike, so what it
-  // refuses here every rank refuses; rank 0 alone says so (main) and writes the run directory.
+  // On several ranks (mpirun, srun) every rank has built the whole model alike, so what one
+  // refuses every rank refuses (rank 0 alone says so, main); rank 0 alone writes the outputs.
   const Communicator& comm = Communicator::world();
   std::optional<ProcessorGrid<D>> grid;
   if (comm.size() > 1) grid = distribute_simulation(sim, comm, options.processors);
   // The last input checks: nothing is written before they pass.
   prepare_from_scenario(sim, scenario);
+  if (grid && !comm.root()) return follow_run(sim, scenario, comm);
+  if (grid) agreement.comm = &comm;
   const std::optional<UnitsReport> units = scenario_units(scenario);
   const double tau_si = units ? units->units.time() : 0.0;
 
@@ -98,22 +152,14 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
               << " before the run started; nothing was written\n";
     return 128 + signal_number;
   }
-  // Rank 0 creates the run directory and its outputs; if it cannot, every rank ends with its
-  // status (the others say nothing).
-  std::optional<RunDirectory> held;
-  Manifest manifest;
-  Progress<D>* progress = nullptr;
-  const std::int64_t last_step = sim.system().step + scenario.total_steps();
+  const RunDirectory held =
+      RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs);
   const auto in_dir = [&dir](const char* file) {
     return (std::filesystem::path(dir) / file).string();
   };
-  int setup_status = 0;
-  std::exception_ptr setup_error;
-  try {
-    if (comm.root()) {
-  held.emplace(RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs));
   write_file_atomically(in_dir("scenario.resolved.toml"), to_resolved_toml(scenario));
 
+  Manifest manifest;
   manifest.scenario_file = scenario.file;
   manifest.command_line = options.command_line;
   manifest.name = scenario.simulation.name;
@@ -133,7 +179,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   }
   write_manifest(in_dir("manifest.json"), manifest);
 
+  const std::int64_t last_step = sim.system().step + scenario.total_steps();
   const bool terminal = isatty(fileno(stderr)) != 0;
+  Progress<D>* progress = nullptr;
   if (!options.quiet) {
     auto p =
         std::make_unique<Progress<D>>(stderr, terminal, sim.system().step, scenario.total_steps());
@@ -177,71 +225,40 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
                grid ? fmt::format(", {} ranks ({})", comm.size(), format_dims<D>(grid->dims)) : "",
                dir);
   std::fflush(stdout);
-    }
-  } catch (const InputError&) {
-    if (!grid) throw;
-    setup_status = 2;
-    setup_error = std::current_exception();
-  } catch (const std::exception&) {
-    if (!grid) throw;
-    setup_status = 1;
-    setup_error = std::current_exception();
-  }
-  if (grid) {
-    std::int64_t status = setup_status;
-    comm.max_in_place({&status, 1});
-    if (setup_error) std::rethrow_exception(setup_error);  // rank 0 says why (main)
-    if (status != 0) return static_cast<int>(status);
-  }
+  agreement.tell(0);  // the outputs exist: the other ranks start
 
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t first_step = sim.system().step;
-  // Every rank stops at the same step when any was asked to (mpirun forwards the signals).
-  const auto agreed_stop = [&]() -> int {
-    if (!grid) return stop_requested();
-    std::int64_t signal_number = stop_requested();
-    comm.max_in_place({&signal_number, 1});
-    return static_cast<int>(signal_number);
-  };
   int status = 0;
   try {
-    try {
-      sim.setup();
-      for (std::size_t k = 0; k < scenario.stages.size() && !agreed_stop(); ++k) {
-        sim.begin_stage(k);  // each step operation takes its settings of the stage
-        sim.run(scenario.stages[k].steps);
-      }
-      if (const int signal_number = agreed_stop()) {
-        // Outputs stay as they are (every line and frame so far is flushed; growing files keep
-        // their .part names), so the directory shows truthfully how far the run came.
-        manifest.status = "interrupted";
-        manifest.error = fmt::format("stopped by {} at step {} of {}",
-                                     signal_name(signal_number), sim.system().step, last_step);
-        status = 128 + signal_number;
-      } else {
-        sim.finish();
-        manifest.status = "completed";
-      }
-    } catch (const std::exception& e) {
-      if (!grid) throw;
-      // One rank failed while the others may wait for it in a collective: it says why and ends
-      // them all (MPI_Abort) with the status a serial run would have.
-      const bool unstable = dynamic_cast<const InstabilityError*>(&e) != nullptr;
-      std::cerr << fmt::format("error on rank {} of {} at step {}: {}\n", comm.rank(),
-                               comm.size(), sim.system().step, e.what());
-      std::cerr.flush();
-      comm.abort(unstable ? kUnstable : kFailed);
+    sim.setup();
+    for (std::size_t k = 0; k < scenario.stages.size() && !agreed_stop(comm, grid.has_value());
+         ++k) {
+      sim.begin_stage(k);  // each step operation takes its settings of the stage
+      sim.run(scenario.stages[k].steps);
+    }
+    if (const int signal_number = agreed_stop(comm, grid.has_value())) {
+      // Outputs stay as they are (every line and frame so far is flushed; growing files keep
+      // their .part names), so the directory shows truthfully how far the run came.
+      manifest.status = "interrupted";
+      manifest.error = fmt::format("stopped by {} at step {} of {}", signal_name(signal_number),
+                                   sim.system().step, last_step);
+      status = 128 + signal_number;
+    } else {
+      sim.finish();
+      manifest.status = "completed";
     }
   } catch (const InstabilityError& e) {
+    if (grid) end_every_rank(comm, sim, e);
     manifest.status = "unstable";
     manifest.error = e.what() + write_last_good(sim, in_dir("last_good.extxyz"));
     status = kUnstable;
   } catch (const std::exception& e) {
+    if (grid) end_every_rank(comm, sim, e);
     manifest.status = "failed";
     manifest.error = e.what();
     status = kFailed;
   }
-  if (!comm.root()) return status;
   if (status != 0 && progress) progress->clear_line();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -285,7 +302,17 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
 }  // namespace
 
 int run_loaded_scenario(const Scenario& scenario, const RunOptions& options) {
-  return with_dimension(scenario, [&]<int D>() { return run_scenario<D>(scenario, options); });
+  OutputsAgreement agreement;
+  try {
+    return with_dimension(scenario,
+                          [&]<int D>() { return run_scenario<D>(scenario, options, agreement); });
+  } catch (const InputError&) {
+    agreement.tell(2);  // rank 0 could not make the outputs: the other ranks end too
+    throw;
+  } catch (const std::exception&) {
+    agreement.tell(1);
+    throw;
+  }
 }
 
 int run_command(const RunOptions& options) {

@@ -120,9 +120,8 @@ void Communicator::exchange(std::span<const std::byte> out, int dest, std::vecto
   }
 #ifdef MACROMD_HAVE_MPI
   std::uint64_t n_out = out.size(), n_in = 0;
-  MPI_Sendrecv(&n_out, 1, MPI_UINT64_T, dest < 0 ? MPI_PROC_NULL : dest, 1, &n_in, 1,
-               MPI_UINT64_T, source < 0 ? MPI_PROC_NULL : source, 1, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
+  MPI_Sendrecv(&n_out, 1, MPI_UINT64_T, dest < 0 ? MPI_PROC_NULL : dest, 1, &n_in, 1, MPI_UINT64_T,
+               source < 0 ? MPI_PROC_NULL : source, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   in.resize(source < 0 ? 0 : n_in);
   exchange_sized(out, dest, in, source);
 #else
@@ -146,10 +145,9 @@ void Communicator::exchange_sized(std::span<const std::byte> out, int dest, std:
   std::size_t sent = 0, received = 0;
   do {
     const std::size_t s = std::min(kChunk, n_out - sent), r = std::min(kChunk, n_in - received);
-    MPI_Sendrecv(out.data() + sent, static_cast<int>(s), MPI_BYTE,
-                 dest < 0 ? MPI_PROC_NULL : dest, 2, in.data() + received, static_cast<int>(r),
-                 MPI_BYTE, source < 0 ? MPI_PROC_NULL : source, 2, MPI_COMM_WORLD,
-                 MPI_STATUS_IGNORE);
+    MPI_Sendrecv(out.data() + sent, static_cast<int>(s), MPI_BYTE, dest < 0 ? MPI_PROC_NULL : dest,
+                 2, in.data() + received, static_cast<int>(r), MPI_BYTE,
+                 source < 0 ? MPI_PROC_NULL : source, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     sent += s;
     received += r;
   } while (sent < n_out || received < n_in);

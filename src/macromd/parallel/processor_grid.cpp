@@ -123,8 +123,9 @@ ProcessorGrid<D> make_processor_grid(const Box<D>& box, const std::array<int, D>
   g.box = box;
   g.dims = dims;
   for (int d = 0; d < D; ++d)
-    if (dims[d] < 1) throw InputError(fmt::format("processor grid {} has an axis with no rank",
-                                                  format_dims<D>(dims)));
+    if (dims[d] < 1)
+      throw InputError(
+          fmt::format("processor grid {} has an axis with no rank", format_dims<D>(dims)));
   if (!wide_enough<D>(box, dims, range))
     throw InputError(
         fmt::format("processor grid {} cuts the box into sub-domains narrower than cutoff + skin "

@@ -19,11 +19,11 @@ namespace macromd {
 
 template <int D>
 struct ProcessorGrid {
-  Box<D> box;               // the whole box
+  Box<D> box;                 // the whole box
   std::array<int, D> dims{};  // ranks along each axis
   int rank = 0;
   std::array<int, D> coords{};  // of this rank
-  Vec<D> lo{}, hi{};           // this rank's sub-domain
+  Vec<D> lo{}, hi{};            // this rank's sub-domain
 
   [[nodiscard]] int ranks() const;
   [[nodiscard]] int rank_of(const std::array<int, D>& c) const;

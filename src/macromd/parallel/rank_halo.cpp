@@ -24,7 +24,8 @@ void RankHalo<D>::add_swap(Particles<D>& particles, int axis, int dir, std::size
     const double near_hi = grid_.hi[axis] - width;
     const std::vector<double>& x = particles.x[axis];
     for (std::size_t i = 0; i < n_before; ++i)
-      if (dir < 0 ? x[i] < near_lo : x[i] >= near_hi) s.send.push_back(static_cast<std::uint32_t>(i));
+      if (dir < 0 ? x[i] < near_lo : x[i] >= near_hi)
+        s.send.push_back(static_cast<std::uint32_t>(i));
   }
   std::vector<ParticleRecord<D>> out;
   out.reserve(s.send.size());

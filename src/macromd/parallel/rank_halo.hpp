@@ -22,8 +22,7 @@ namespace macromd {
 template <int D>
 class RankHalo final : public HaloExchange<D> {
  public:
-  RankHalo(const Communicator& comm, ProcessorGrid<D> grid)
-      : comm_(comm), grid_(std::move(grid)) {}
+  RankHalo(const Communicator& comm, ProcessorGrid<D> grid) : comm_(comm), grid_(std::move(grid)) {}
 
   // `box` must be the grid's box; width must not exceed a cut sub-domain's width.
   void build(Particles<D>& particles, const Box<D>& box, double width) override;

@@ -35,10 +35,10 @@ void RankMigration<D>::migrate(Particles<D>& particles, const Box<D>& /*box*/) {
         if (n == 2) step = 1;  // both neighbours are the same rank
       }
       if (step != 1 && step != -1)
-        throw RunError(fmt::format(
-            "particle {} moved across more than one sub-domain along {} between two "
-            "neighbour-list builds (the run is unstable: reduce the timestep)",
-            particles.id[i], kAxisName[d]));
+        throw RunError(
+            fmt::format("particle {} moved across more than one sub-domain along {} between two "
+                        "neighbour-list builds (the run is unstable: reduce the timestep)",
+                        particles.id[i], kAxisName[d]));
       (step > 0 ? up : down).push_back(record_of(particles, i));
       leaving[i] = 1;
     }
