@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/observe/field_window.hpp"
 
@@ -64,6 +65,25 @@ class FieldAccumulator {
   }
 
   [[nodiscard]] std::int64_t snapshots() const { return snapshots_; }
+
+  // The sums of the window in progress, as a checkpoint keeps them. read_state needs an
+  // accumulator of the same bins and species.
+  void write_state(StateWriter& out) const {
+    out.tag("field sums");
+    out.put_vector(bins_);
+    out.put_vector(species_count_);
+    out.put(snapshots_);
+  }
+  void read_state(StateReader& in) {
+    in.expect("field sums");
+    std::vector<Bin> bins = in.get_vector<Bin>();
+    std::vector<std::int64_t> species_count = in.get_vector<std::int64_t>();
+    if (bins.size() != bins_.size() || species_count.size() != species_count_.size())
+      throw RunError("the saved field sums are over another grid");
+    bins_ = std::move(bins);
+    species_count_ = std::move(species_count);
+    snapshots_ = in.get<std::int64_t>();
+  }
   [[nodiscard]] std::size_t bins() const { return bins_.size(); }
 
   // The averages of every bin, bin b of volume volume[b]; bins with fewer than `min_samples`

@@ -8,20 +8,46 @@ FieldAverager<D>::FieldAverager(FieldAveragerSettings settings,
     : Observer<D>(settings.every), settings_(std::move(settings)), sinks_(std::move(sinks)) {}
 
 template <int D>
+void FieldAverager<D>::make_grid(const System<D>& system) {
+  std::vector<double> lo(D), hi(D);
+  for (int d = 0; d < D; ++d) {
+    lo[d] = system.box.lo[d];
+    hi[d] = system.box.hi[d];
+  }
+  grid_ = FieldGrid::over_box(D, lo, hi, settings_.cell_size);
+  sums_.emplace(grid_->size(), system.pairs.size());
+  species_.clear();
+  for (const auto& s : system.pairs.species()) species_.push_back(s.name);
+}
+
+template <int D>
+void FieldAverager<D>::write_state(StateWriter& out) const {
+  out.tag("field averager");
+  out.put(window_);
+  out.put(written_);
+  out.put<char>(sums_.has_value());
+  if (sums_) sums_->write_state(out);
+  for (const auto& sink : sinks_) sink->write_state(out);
+}
+
+template <int D>
+void FieldAverager<D>::read_state(StateReader& in, const System<D>& system) {
+  in.expect("field averager");
+  window_ = in.get<std::int64_t>();
+  written_ = in.get<std::int64_t>();
+  if (in.get<char>() != 0) {
+    make_grid(system);
+    sums_->read_state(in);
+  }
+  for (const auto& sink : sinks_) sink->read_state(in);
+}
+
+template <int D>
 void FieldAverager<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   const std::int64_t step = system.step;
   const WindowClock clock{settings_.every, settings_.samples};
   if (!clock.samples_at(step)) return;  // the run's final step, off the sampling grid
-  if (!grid_) {
-    std::vector<double> lo(D), hi(D);
-    for (int d = 0; d < D; ++d) {
-      lo[d] = system.box.lo[d];
-      hi[d] = system.box.hi[d];
-    }
-    grid_ = FieldGrid::over_box(D, lo, hi, settings_.cell_size);
-    sums_.emplace(grid_->size(), system.pairs.size());
-    for (const auto& s : system.pairs.species()) species_.push_back(s.name);
-  }
+  if (!grid_) make_grid(system);
   const std::int64_t window = clock.window_of(step);
   if (window != window_) {
     sums_->reset();

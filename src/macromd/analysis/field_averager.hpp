@@ -31,11 +31,15 @@ class FieldAverager final : public Observer<D> {
 
   void observe(const System<D>& system, const StepInfo<D>& info) override;
   void finish(const System<D>& system) override;
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in, const System<D>& system) override;
 
   [[nodiscard]] const std::optional<FieldWindow>& last_window() const { return last_; }
   [[nodiscard]] std::int64_t windows_written() const { return written_; }
 
  private:
+  // The grid over the box and the sums over it, made at the first snapshot.
+  void make_grid(const System<D>& system);
   FieldAveragerSettings settings_;
   std::vector<std::unique_ptr<FieldSink>> sinks_;
   std::optional<FieldGrid> grid_;  // built from the box at the first snapshot

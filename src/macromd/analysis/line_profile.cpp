@@ -28,6 +28,24 @@ LineProfile<D>::LineProfile(WindowClock clock, std::int64_t min_samples, std::ve
 }
 
 template <int D>
+void LineProfile<D>::write_state(StateWriter& out) const {
+  out.tag("profile");
+  out.put(window_);
+  out.put<char>(sums_.has_value());
+  if (sums_) sums_->write_state(out);
+}
+
+template <int D>
+void LineProfile<D>::read_state(StateReader& in, const System<D>& system) {
+  in.expect("profile");
+  window_ = in.get<std::int64_t>();
+  if (in.get<char>() != 0) {
+    sums_.emplace(static_cast<std::size_t>(bins_), system.pairs.size());
+    sums_->read_state(in);
+  }
+}
+
+template <int D>
 void LineProfile<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   const std::int64_t step = system.step;
   if (!clock_.samples_at(step)) return;

@@ -26,6 +26,8 @@ class LineProfile final : public Observer<D> {
               Sink sink);
 
   void observe(const System<D>& system, const StepInfo<D>& info) override;
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in, const System<D>& system) override;
   [[nodiscard]] const std::optional<ProfileWindow>& last_window() const { return last_; }
 
  private:

@@ -25,6 +25,24 @@ ProbeSeries<D>::ProbeSeries(WindowClock clock, std::int64_t min_samples,
 }
 
 template <int D>
+void ProbeSeries<D>::write_state(StateWriter& out) const {
+  out.tag("probe");
+  out.put(window_);
+  out.put<char>(sums_.has_value());
+  if (sums_) sums_->write_state(out);
+}
+
+template <int D>
+void ProbeSeries<D>::read_state(StateReader& in, const System<D>& system) {
+  in.expect("probe");
+  window_ = in.get<std::int64_t>();
+  if (in.get<char>() != 0) {
+    sums_.emplace(points_.size(), system.pairs.size());
+    sums_->read_state(in);
+  }
+}
+
+template <int D>
 void ProbeSeries<D>::observe(const System<D>& system, const StepInfo<D>& info) {
   const std::int64_t step = system.step;
   if (!clock_.samples_at(step)) return;

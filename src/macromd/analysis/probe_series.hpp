@@ -23,6 +23,8 @@ class ProbeSeries final : public Observer<D> {
               double radius, FieldSelection fields, Sink sink, std::function<void()> done = {});
 
   void observe(const System<D>& system, const StepInfo<D>& info) override;
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in, const System<D>& system) override;
   void finish(const System<D>&) override {
     if (done_) done_();
   }

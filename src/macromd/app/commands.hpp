@@ -23,6 +23,14 @@ struct RunOptions : CommonOptions {
   std::string command_line;
 };
 
+struct ResumeOptions {  // `macromd resume RUN_DIR` (app/run_command.cpp)
+  std::string run_dir;
+  int threads = 0;
+  std::string max_memory;
+  bool quiet = false;
+  std::string command_line;
+};
+
 struct RenderOptions {  // `macromd render RUN_DIR ...` (app/render_command.cpp)
   std::string run_dir;
   std::optional<int> frame;                   // index into the trajectory's frames; unset: the last
@@ -39,6 +47,9 @@ struct FromLammpsOptions {  // `macromd from-lammps IN_FILE ...` (app/from_lammp
 };
 
 int run_command(const RunOptions& options);
+// Continues the run in options.run_dir from its newest valid checkpoint, with the scenario it
+// was resolved to when it started (its scenario.resolved.toml).
+int resume_command(const ResumeOptions& options);
 int from_lammps_command(const FromLammpsOptions& options);
 // The body of `run` for a scenario already read (options.scenario and .sets are not looked at):
 // what `sweep` calls once per value.

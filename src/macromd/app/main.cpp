@@ -85,6 +85,20 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "print nothing but errors");
   init_cmd->add_option("--out", init_out, "output file (.extxyz)")->required();
 
+  ResumeOptions resume;
+  resume.command_line = command_line;
+  CLI::App* resume_cmd = app.add_subcommand(
+      "resume", "continue a stopped or killed run from its newest valid checkpoint");
+  resume_cmd->add_option("run_dir", resume.run_dir, "run directory written by macromd run")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  resume_cmd->add_option("--threads", resume.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  resume_cmd->add_option("--max-memory", resume.max_memory,
+                         "memory the run may use, e.g. 8G (default: MemAvailable or the cgroup "
+                         "limit)");
+  resume_cmd->add_flag("--quiet", resume.quiet, "print nothing but errors");
+
   CommonOptions units;
   std::vector<double> unit_sizes;
   CLI::App* units_cmd = app.add_subcommand(
@@ -195,6 +209,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (*run_cmd) return run_command(run);
+    if (*resume_cmd) return resume_command(resume);
     if (*check_cmd) return check_command(check);
     if (*init_cmd) return init_command(init, init_out);
     if (*units_cmd) return units_command(units, unit_sizes);

@@ -40,6 +40,8 @@ std::string manifest_json(const Manifest& m) {
       {"exit_status", m.exit_status},
       {"thermo", {{"norm", m.thermo_norm}, {"com", m.thermo_com}}},
   };
+  if (m.resumed_at_step)
+    j["resumed"] = {{"step", *m.resumed_at_step}, {"checkpoint", m.resumed_from}};
   if (m.units) {
     // Every unit in SI, so that a reader converts any reduced column without macromd.
     const UnitSystem& u = *m.units;

@@ -38,6 +38,10 @@ struct Manifest {
   // Wall-clock seconds per phase of the step (engine/phase_timers.hpp), written as "timings"
   // when the run has ended.
   std::vector<std::pair<std::string, double>> timings;
+  // A resumed run (`macromd resume`): the step and checkpoint it continued from, written as
+  // "resumed"; steps counts the whole run, wall_seconds and atom_steps_per_second this process.
+  std::optional<std::int64_t> resumed_at_step;
+  std::string resumed_from;
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);

@@ -17,6 +17,7 @@ class Progress final : public Observer<D> {
   Progress(std::FILE* out, bool terminal, std::int64_t first_step, std::int64_t total_steps);
 
   [[nodiscard]] bool needs_state() const override { return false; }
+  [[nodiscard]] bool in_checkpoint() const override { return false; }
   void observe(const System<D>& system, const StepInfo<D>& info) override;
   void finish(const System<D>& system) override;
   // Clears the live line (on a terminal) before other output is printed.

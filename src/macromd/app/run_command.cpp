@@ -1,5 +1,6 @@
 // `macromd run`: validate everything, then create the run directory, write the resolved
-// scenario and manifest, run the stages with thermo log and progress, and complete the files.
+// scenario and manifest, run the stages with thermo log, progress and checkpoints, and complete
+// the files. `macromd resume` is the same run, continued from a checkpoint of its directory.
 #include <fmt/format.h>
 #include <omp.h>
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "macromd/app/checkpointing.hpp"
 #include "macromd/app/commands.hpp"
 #include "macromd/app/field_outputs.hpp"
 #include "macromd/app/manifest.hpp"
@@ -23,6 +25,7 @@
 #include "macromd/core/stop_request.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/extxyz.hpp"
+#include "macromd/io/output_start.hpp"
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/render/snapshot_observer.hpp"
@@ -64,8 +67,35 @@ std::string phase_table(const PhaseTimers& timers) {
   return table;
 }
 
+// Where a resumed run continues from (nullptr: a run from its start).
+struct ResumeFrom {
+  std::string dir;
+  LoadedCheckpoint checkpoint;
+};
+
+// Runs the stages from `from` on, with a checkpoint whenever one is due and when a signal
+// stops the run; `from` follows the run.
 template <int D>
-int run_scenario(const Scenario& scenario, const RunOptions& options) {
+void run_stages(Simulation<D>& sim, const Scenario& scenario, Checkpointing<D>& checkpoints,
+                RunPosition& from) {
+  const auto due = [&] { return checkpoints.due(sim.system().step); };
+  for (std::size_t k = from.stage; k < scenario.stages.size() && !stop_requested(); ++k) {
+    if (k != from.stage || from.stage_done == 0) sim.begin_stage(k);  // its settings take effect
+    from.stage = k;
+    while (from.stage_done < scenario.stages[k].steps && !stop_requested()) {
+      const std::int64_t before = sim.system().step;
+      sim.run(scenario.stages[k].steps - from.stage_done, due);
+      from.stage_done += sim.system().step - before;
+      if (!stop_requested() && due()) checkpoints.write(sim, from);
+    }
+    if (stop_requested()) break;
+    if (k + 1 < scenario.stages.size()) from.stage_done = 0;
+  }
+  if (stop_requested()) checkpoints.write(sim, from);
+}
+
+template <int D>
+int run_scenario(const Scenario& scenario, const RunOptions& options, const ResumeFrom* resume) {
   const StopSignals stop_signals;  // SIGINT, SIGTERM: stop at a step boundary
   validate_outputs(scenario);
   require_memory(estimate_memory<D>(scenario), memory_limit(options.max_memory));
@@ -79,9 +109,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   const std::optional<UnitsReport> units = scenario_units(scenario);
   const double tau_si = units ? units->units.time() : 0.0;
 
-  const std::string dir = options.out.empty()
-                              ? (std::filesystem::path("runs") / scenario.simulation.name).string()
-                              : options.out;
+  const std::string dir =
+      resume ? resume->dir
+             : (options.out.empty()
+                    ? (std::filesystem::path("runs") / scenario.simulation.name).string()
+                    : options.out);
   std::vector<std::string> inputs = {scenario.file};
   for (const BodySection& body : scenario.bodies)
     if (body.import) inputs.push_back(body.import->resolved_file);
@@ -90,12 +122,22 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
               << " before the run started; nothing was written\n";
     return 128 + signal_number;
   }
-  const RunDirectory held =
-      RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs);
+  const RunDirectory held = resume ? RunDirectory::reopen(dir)
+                                   : RunDirectory::create(dir, options.force,
+                                                          RunDirectoryKind::kRun, inputs);
   const auto in_dir = [&dir](const char* file) {
     return (std::filesystem::path(dir) / file).string();
   };
-  write_file_atomically(in_dir("scenario.resolved.toml"), to_resolved_toml(scenario));
+  RunPosition position;
+  position.first_step = sim.system().step;
+  if (resume) {
+    // The growing files back to the checkpoint, checked; the writers continue them.
+    restore_output_files(dir, resume->checkpoint.outputs);
+    set_output_start(OutputStart::kContinue);
+    position = resume->checkpoint.position;
+  } else {
+    write_file_atomically(in_dir("scenario.resolved.toml"), to_resolved_toml(scenario));
+  }
 
   Manifest manifest;
   manifest.scenario_file = scenario.file;
@@ -111,14 +153,19 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (units) manifest.units = units->units;
   manifest.thermo_norm = scenario.output.thermo_norm;
   manifest.thermo_com = scenario.output.thermo_com;
+  if (resume) {
+    manifest.resumed_at_step = resume->checkpoint.checkpoint.step;
+    manifest.resumed_from = resume->checkpoint.path;
+  }
   write_manifest(in_dir("manifest.json"), manifest);
 
-  const std::int64_t last_step = sim.system().step + scenario.total_steps();
+  const std::int64_t last_step = position.first_step + scenario.total_steps();
+  const std::int64_t resume_step =
+      resume ? resume->checkpoint.checkpoint.step : position.first_step;
   const bool terminal = isatty(fileno(stderr)) != 0;
   Progress<D>* progress = nullptr;
   if (!options.quiet) {
-    auto p =
-        std::make_unique<Progress<D>>(stderr, terminal, sim.system().step, scenario.total_steps());
+    auto p = std::make_unique<Progress<D>>(stderr, terminal, resume_step, last_step - resume_step);
     progress = p.get();
     sim.add_observer(std::move(p));
   }
@@ -152,24 +199,41 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (terminal && isatty(fileno(stdout))) thermo->set_table_line_prefix("\r\033[K");
   sim.add_observer(std::move(thermo));
 
-  if (!options.quiet)
-    fmt::print("{}: {}D, {} particles, {} steps in {} stage(s), {} thread(s) -> {}\n",
-               scenario.simulation.name, D, particles, scenario.total_steps(),
-               scenario.stages.size(), manifest.threads, dir);
+  Checkpointing<D> checkpoints(scenario.output.checkpoint, dir, scenario_hash(scenario));
+  if (resume) {
+    for (const std::string& reason : resume->checkpoint.rejected)
+      std::cerr << "warning: " << reason << "; using an older checkpoint\n";
+    sim.begin_stage(position.stage);  // the settings of the stage the checkpoint is in
+    StateReader state(*resume->checkpoint.checkpoint.find("engine"));
+    try {
+      sim.restore(state);
+    } catch (const RunError& e) {
+      throw CheckpointError(
+          fmt::format("checkpoint {}: {}", resume->checkpoint.path, e.what()));
+    }
+  }
+  if (!options.quiet) {
+    if (resume)
+      fmt::print("{}: {}D, resuming at step {} of {} from {}, {} thread(s) -> {}\n",
+                 scenario.simulation.name, D, resume_step, last_step, resume->checkpoint.path,
+                 manifest.threads, dir);
+    else
+      fmt::print("{}: {}D, {} particles, {} steps in {} stage(s), {} thread(s) -> {}\n",
+                 scenario.simulation.name, D, particles, scenario.total_steps(),
+                 scenario.stages.size(), manifest.threads, dir);
+  }
   std::fflush(stdout);
 
   const auto start = std::chrono::steady_clock::now();
-  const std::int64_t first_step = sim.system().step;
+  const std::int64_t first_step = position.first_step;
   int status = 0;
   try {
-    sim.setup();
-    for (std::size_t k = 0; k < scenario.stages.size() && !stop_requested(); ++k) {
-      sim.begin_stage(k);  // each step operation takes its settings of the stage
-      sim.run(scenario.stages[k].steps);
-    }
+    sim.setup();  // a resumed run is set up already
+    run_stages(sim, scenario, checkpoints, position);
     if (const int signal_number = stop_requested()) {
       // Outputs stay as they are (every line and frame so far is flushed; growing files keep
-      // their .part names), so the directory shows truthfully how far the run came.
+      // their .part names), so the directory shows truthfully how far the run came, and the
+      // checkpoint just written lets `macromd resume` go on from here.
       manifest.status = "interrupted";
       manifest.error = fmt::format("stopped by {} at step {} of {}", signal_name(signal_number),
                                    sim.system().step, last_step);
@@ -191,10 +255,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.end_time = utc_now_iso8601();
-  manifest.steps = sim.system().step - first_step;
+  manifest.steps = sim.system().step - first_step;  // of the whole run, resumed or not
   manifest.wall_seconds = seconds;
+  const std::int64_t steps_now = sim.system().step - resume_step;
   manifest.atom_steps_per_second =
-      seconds > 0 ? static_cast<double>(particles) * manifest.steps / seconds : 0.0;
+      seconds > 0 ? static_cast<double>(particles) * steps_now / seconds : 0.0;
   manifest.neighbor_rebuilds = sim.neighbors().rebuilds();
   manifest.lost = sim.system().lost;
   manifest.exit_status = status;
@@ -209,7 +274,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (manifest.status == "interrupted")
     std::cerr << "interrupted: " << manifest.error << "; " << dir
               << " holds every line and frame written so far (files named .part are "
-                 "incomplete)\n";
+                 "incomplete); continue with: macromd resume "
+              << dir << "\n";
   else if (status != 0)
     std::cerr << "error: " << manifest.error << "\n"
               << "the run stopped at step " << sim.system().step << "; " << dir
@@ -221,7 +287,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
     fmt::print(
         "done: {} steps in {:.2f} s, {:.3g} atom-steps/s, {} neighbour-list rebuilds, "
         "{} particles lost\n",
-        manifest.steps, seconds, manifest.atom_steps_per_second, manifest.neighbor_rebuilds,
+        steps_now, seconds, manifest.atom_steps_per_second, manifest.neighbor_rebuilds,
         manifest.lost);
   if (!options.quiet) fmt::print("{}", phase_table(sim.timings()));
   return 0;
@@ -230,7 +296,28 @@ int run_scenario(const Scenario& scenario, const RunOptions& options) {
 }  // namespace
 
 int run_loaded_scenario(const Scenario& scenario, const RunOptions& options) {
-  return with_dimension(scenario, [&]<int D>() { return run_scenario<D>(scenario, options); });
+  return with_dimension(scenario,
+                        [&]<int D>() { return run_scenario<D>(scenario, options, nullptr); });
+}
+
+int resume_command(const ResumeOptions& options) {
+  const std::filesystem::path dir(options.run_dir);
+  const std::string resolved = (dir / "scenario.resolved.toml").string();
+  if (!std::filesystem::exists(resolved))
+    throw InputError(fmt::format("'{}' is not a run directory of macromd: it has no {}",
+                                 options.run_dir, "scenario.resolved.toml"));
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  // The run as it was resolved when it started: edits of the scenario file since change nothing.
+  const Scenario scenario = load_scenario(resolved, {});
+  ResumeFrom from{options.run_dir, load_checkpoint(options.run_dir, scenario.simulation.dimension,
+                                                   scenario_hash(scenario))};
+  RunOptions run;
+  run.quiet = options.quiet;
+  run.max_memory = options.max_memory;
+  run.command_line = options.command_line;
+  run.threads = options.threads;
+  return with_dimension(scenario,
+                        [&]<int D>() { return run_scenario<D>(scenario, run, &from); });
 }
 
 int run_command(const RunOptions& options) {

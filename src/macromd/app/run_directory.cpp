@@ -144,6 +144,29 @@ RunDirectory RunDirectory::create(const std::string& path, bool force, RunDirect
   return held;
 }
 
+RunDirectory RunDirectory::reopen(const std::string& path) {
+  const fs::path dir = canonical_form(path);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(fmt::format("run directory '{}' does not exist", path));
+  if (!is_macromd_json(dir / "manifest.json", nullptr))
+    throw InputError(
+        fmt::format("'{}' is not a run directory of macromd (no manifest.json of ours)", path));
+  const int fd = open_lock_file(dir, true);
+  if (fd < 0)
+    throw RunError(
+        fmt::format("cannot open '{}' in '{}': {}", kLockFileName, path, std::strerror(errno)));
+  if (!try_lock(fd)) {
+    const std::string holder = lock_holder(dir);
+    ::close(fd);
+    throw InputError(fmt::format("a live run is writing '{}' ({})", path, holder), {},
+                     "wait for that run to end");
+  }
+  RunDirectory held(path, fd);
+  write_holder(fd);
+  return held;
+}
+
 RunDirectory::RunDirectory(RunDirectory&& other) noexcept
     : path_(std::move(other.path_)), lock_fd_(std::exchange(other.lock_fd_, -1)) {}
 

@@ -26,6 +26,10 @@ class RunDirectory {
   static RunDirectory create(const std::string& path, bool force, RunDirectoryKind kind,
                              const std::vector<std::string>& inputs = {});
 
+  // Locks the existing run directory `path` to continue it (`macromd resume`). Throws
+  // InputError when it is not a run directory of macromd, or a live run holds it.
+  static RunDirectory reopen(const std::string& path);
+
   RunDirectory(RunDirectory&& other) noexcept;
   RunDirectory& operator=(RunDirectory&& other) noexcept;
   RunDirectory(const RunDirectory&) = delete;

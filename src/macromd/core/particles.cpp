@@ -107,6 +107,46 @@ void Particles<D>::remove_flagged(std::span<const char> remove) {
 }
 
 template <int D>
+void Particles<D>::write_state(StateWriter& out) const {
+  out.tag("particles");
+  out.put<std::int32_t>(D);
+  const auto owned = [this](const std::vector<double>& column) {
+    return std::vector<double>(column.begin(), column.begin() + n_local_);
+  };
+  for (int d = 0; d < D; ++d) {
+    out.put_vector(owned(x[d]));
+    out.put_vector(owned(v[d]));
+    out.put_vector(owned(f[d]));
+  }
+  out.put_vector(std::vector<int>(species.begin(), species.begin() + n_local_));
+  out.put_vector(std::vector<std::int64_t>(id.begin(), id.begin() + n_local_));
+  out.put_vector(std::vector<int>(group.begin(), group.begin() + n_local_));
+}
+
+template <int D>
+void Particles<D>::read_state(StateReader& in) {
+  in.expect("particles");
+  if (in.get<std::int32_t>() != D) throw RunError("the saved particles are of another dimension");
+  for (int d = 0; d < D; ++d) {
+    x[d] = in.get_vector<double>();
+    v[d] = in.get_vector<double>();
+    f[d] = in.get_vector<double>();
+  }
+  species = in.get_vector<int>();
+  id = in.get_vector<std::int64_t>();
+  group = in.get_vector<int>();
+  n_local_ = id.size();
+  bool consistent = species.size() == n_local_ && group.size() == n_local_;
+  for (int d = 0; d < D; ++d)
+    consistent = consistent && x[d].size() == n_local_ && v[d].size() == n_local_ &&
+                 f[d].size() == n_local_;
+  if (!consistent) throw RunError("the saved particle columns differ in length");
+  pe.assign(n_local_, 0.0);
+  for (auto& column : virial) column.assign(n_local_, 0.0);
+  new_layout();
+}
+
+template <int D>
 void Particles<D>::new_layout() {
   layout_epoch_ = last_epoch.fetch_add(1, std::memory_order_relaxed) + 1;
 }

@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "macromd/core/state_stream.hpp"
 #include "macromd/core/vec.hpp"
 
 namespace macromd {
@@ -80,6 +81,12 @@ class Particles {
 
   // Sizes the force and tally columns to the owned particles.
   void resize_owned_columns();
+
+  // The owned particles in their order, with positions, half-step velocities and forces: what
+  // a checkpoint keeps. read_state replaces every particle (ghosts are dropped) and starts a
+  // new layout. Throws RunError when the bytes do not hold particles of this dimension.
+  void write_state(StateWriter& out) const;
+  void read_state(StateReader& in);
 
   // The sort epoch: a number that changes whenever an index stops meaning the particle it meant
   // (owned particles added, reordered or removed; ghosts made anew). A cache of particle indices

@@ -27,8 +27,9 @@ class StateWriter {
   }
   template <typename T>
   void put_vector(const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
     put<std::uint64_t>(values.size());
-    for (const T& v : values) put(v);
+    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
   void put_string(std::string_view text) {
     put<std::uint64_t>(text.size());
@@ -56,11 +57,11 @@ class StateReader {
   }
   template <typename T>
   [[nodiscard]] std::vector<T> get_vector() {
+    static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
     const auto n = get<std::uint64_t>();
-    if (n > bytes_.size() - at_) fail("a list longer than the rest of the state");
-    std::vector<T> values;
-    values.reserve(n);
-    for (std::uint64_t k = 0; k < n; ++k) values.push_back(get<T>());
+    if (n > (bytes_.size() - at_) / sizeof(T)) fail("a list longer than the rest of the state");
+    std::vector<T> values(n);
+    if (n > 0) std::memcpy(values.data(), take(n * sizeof(T)), n * sizeof(T));
     return values;
   }
   [[nodiscard]] std::string get_string() {

@@ -7,6 +7,7 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/core/stop_request.hpp"
+#include "macromd/core/system_state.hpp"
 #include "macromd/domain/periodic_halo.hpp"
 
 namespace macromd {
@@ -241,7 +242,7 @@ void Simulation<D>::setup() {
 // their hooks (integrate/step_operation.hpp). Forces come at the end, so that observers of step
 // n+1 see F(n+1) and whole-step velocities.
 template <int D>
-void Simulation<D>::run(std::int64_t steps) {
+void Simulation<D>::run(std::int64_t steps, const std::function<bool()>& pause_after) {
   if (!ready_) setup();
   const std::int64_t last = system_.step + steps;
   while (system_.step < last && !stop_requested()) {
@@ -261,12 +262,67 @@ void Simulation<D>::run(std::int64_t steps) {
     run_hook(kAfterForce, due.any);  // Langevin forces; books of walls and tools
     run_hook(kEndOfStep, due.any);   // explosions; damage
     if (due.any) notify(last, due.state);
+    if (pause_after && pause_after()) return;
   }
 }
 
 template <int D>
 void Simulation<D>::finish() {
   for (const auto& o : observers_) o->finish(system_);
+}
+
+template <int D>
+void Simulation<D>::write_state(StateWriter& out) const {
+  write_system_state(out, system_);
+  out.tag("clock");
+  out.put(integrator_.origin_step());
+  out.put(integrator_.origin_time());
+  neighbors_.write_state(out);
+  out.put<std::uint64_t>(operations_.size());
+  for (const auto& op : operations_) {
+    out.tag(op->name());
+    op->write_state(out);
+  }
+  std::uint64_t kept = 0;
+  for (const auto& o : observers_) kept += o->in_checkpoint();
+  out.put(kept);
+  for (const auto& o : observers_) {
+    if (!o->in_checkpoint()) continue;
+    out.tag("observer");
+    o->write_state(out);
+  }
+}
+
+template <int D>
+void Simulation<D>::restore(StateReader& in) {
+  if (!prepared_) prepare();
+  read_system_state(in, system_);
+  in.expect("clock");
+  const auto origin_step = in.get<std::int64_t>();
+  const auto origin_time = in.get<double>();
+  integrator_.set_clock_origin(origin_step, origin_time);
+  const double range = neighbors_.cutoff() + neighbors_.skin();
+  // The rows of the last build, from the positions it saw: the same ghosts, the same order.
+  neighbors_.restore(in, system_,
+                     [&] { halo_->build(system_.particles, system_.box, range); });
+  halo_->update(system_.particles);  // the ghosts follow today's positions
+  if (in.get<std::uint64_t>() != operations_.size())
+    throw RunError("the saved state has another set of step operations");
+  for (const auto& op : operations_) {
+    in.expect(op->name());
+    op->read_state(in);
+  }
+  std::uint64_t kept = 0;
+  for (const auto& o : observers_) kept += o->in_checkpoint();
+  if (in.get<std::uint64_t>() != kept) throw RunError("the saved state has another set of outputs");
+  for (const auto& o : observers_) {
+    if (!o->in_checkpoint()) continue;
+    in.expect("observer");
+    o->read_state(in, system_);
+  }
+  if (!in.at_end()) throw RunError("the saved state has more bytes than this run reads");
+  last_good_.take(system_);
+  ready_ = true;
 }
 
 template class Simulation<2>;

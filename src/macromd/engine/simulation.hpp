@@ -6,6 +6,7 @@
 // name: thermostats, tools, walls, explosions and damage tracking are StepOperations added to
 // it (integrate/step_operation.hpp).
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,10 +50,19 @@ class Simulation {
   // first run() (which calls it if needed).
   void setup();
   // Advances `steps` steps. May be called again (stages); observers keep their intervals.
-  // Returns early, at a step boundary, when a stop was requested (core/stop_request.hpp).
-  void run(std::int64_t steps);
+  // Returns early, at a step boundary, when a stop was requested (core/stop_request.hpp), or
+  // after a step at whose end `pause_after` says true (a checkpoint is due).
+  void run(std::int64_t steps, const std::function<bool()>& pause_after = {});
   // Lets every observer complete its files.
   void finish();
+
+  // The state a checkpoint keeps, between two steps: the system, the clock's origin, the
+  // neighbour list (neighbor/neighbor_list.hpp), every step operation's and every observer's.
+  void write_state(StateWriter& out) const;
+  // Continues from a state written by write_state, in place of setup(): after prepare() of the
+  // same scenario, with its operations and observers added in the same order and the stage in
+  // effect begun. Throws RunError when the state does not fit.
+  void restore(StateReader& in);
 
   // Adds a step operation; its hooks run after those of the operations added before it.
   void add_operation(std::unique_ptr<StepOperation<D>> operation);

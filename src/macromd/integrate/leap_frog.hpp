@@ -28,6 +28,8 @@ class LeapFrog {
     origin_step_ = step;
     origin_time_ = time;
   }
+  [[nodiscard]] std::int64_t origin_step() const { return origin_step_; }
+  [[nodiscard]] double origin_time() const { return origin_time_; }
 
   // One step in two halves, between which step operations act on the drifted positions (walls
   // move, integrate/step_operation.hpp): the kick and drift with the current forces F(n), then

@@ -33,4 +33,8 @@ void FieldFiles::write(const FieldWindow& window) {
   write_file_atomically(pvd_, format_pvd(entries_));
 }
 
+void FieldFiles::write_state(StateWriter& out) const { write_pvd_entries(out, entries_); }
+
+void FieldFiles::read_state(StateReader& in) { entries_ = read_pvd_entries(in); }
+
 }  // namespace macromd

@@ -16,6 +16,8 @@ class FieldFiles final : public FieldSink {
  public:
   FieldFiles(const std::string& run_dir, const std::string& name);
   void write(const FieldWindow& window) override;
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in) override;
 
   [[nodiscard]] const std::string& directory() const { return dir_; }
   [[nodiscard]] const std::string& pvd_path() const { return pvd_; }

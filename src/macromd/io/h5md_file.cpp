@@ -79,6 +79,39 @@ H5mdFile::H5mdFile(const std::string& path, std::string error_prefix)
   if (file_ < 0) fail("cannot create the file");
 }
 
+H5mdFile::H5mdFile(const std::string& path, std::string error_prefix, Existing)
+    : error_prefix_(std::move(error_prefix)) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) fail("cannot open the file to continue it");
+}
+
+int H5mdFile::reopen_series(const std::string& path, Type type,
+                            std::vector<std::uint64_t> frame_shape, std::uint64_t frames) {
+  Series s{-1, -1, -1, -1, type, frame_shape, frames};
+  s.group = H5Gopen2(file_, path.c_str(), H5P_DEFAULT);
+  if (s.group < 0) fail(fmt::format("cannot open group {}", path));
+  series_.push_back(s);
+  Series& added = series_.back();
+  added.step = H5Dopen2(added.group, "step", H5P_DEFAULT);
+  added.time = H5Dopen2(added.group, "time", H5P_DEFAULT);
+  added.value = H5Dopen2(added.group, "value", H5P_DEFAULT);
+  if (added.step < 0 || added.time < 0 || added.value < 0)
+    fail(fmt::format("cannot open the datasets of {}", path));
+  const hsize_t clock = frames;
+  std::vector<hsize_t> extent = {frames};
+  for (const std::uint64_t n : frame_shape) extent.push_back(n);
+  for (const hid_t dataset : {added.step, added.time}) {
+    const Handle space(H5Dget_space(dataset), H5Sclose);
+    hsize_t now = 0;
+    if (H5Sget_simple_extent_dims(space.get(), &now, nullptr) != 1 || now < clock)
+      fail(fmt::format("{} holds fewer frames than at the checkpoint ({})", path, frames));
+    if (H5Dset_extent(dataset, &clock) < 0) fail(fmt::format("cannot cut back {}", path));
+  }
+  if (H5Dset_extent(added.value, extent.data()) < 0) fail(fmt::format("cannot cut back {}", path));
+  return static_cast<int>(series_.size() - 1);
+}
+
 H5mdFile::~H5mdFile() {
   for (const Series& s : series_)
     for (const hid_t id : {s.step, s.time, s.value}) H5Dclose(id);

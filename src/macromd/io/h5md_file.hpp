@@ -17,6 +17,10 @@ class H5mdFile {
   // Creates (truncates) the HDF5 file at `path`; `error_prefix` starts every error message
   // ("cannot write out.h5 (kept as out.h5.part)").
   H5mdFile(const std::string& path, std::string error_prefix);
+  // Opens the existing file at `path` to write on (a resumed run): its series are reopened
+  // with reopen_series(), in the order they were made.
+  struct Existing {};
+  H5mdFile(const std::string& path, std::string error_prefix, Existing);
   // Closes every handle, ignoring failures (finish() reports them through close()).
   ~H5mdFile();
   H5mdFile(const H5mdFile&) = delete;
@@ -42,6 +46,10 @@ class H5mdFile {
   // for append().
   int series(const std::string& path, Type type, std::vector<std::uint64_t> frame_shape,
              int compression);
+  // Reopens the time series at `path` that series() made, cut back to its first `frames`
+  // frames (a resumed run drops what came after its checkpoint). Returns its handle.
+  int reopen_series(const std::string& path, Type type, std::vector<std::uint64_t> frame_shape,
+                    std::uint64_t frames);
   // Appends one frame (step, time, values in C order of frame_shape) to series `s`; with
   // `replace_last`, overwrites its last frame instead (there must be one).
   void append(int s, std::int64_t step, double time, const void* values, bool replace_last = false);

@@ -9,6 +9,7 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/io/h5md_file.hpp"
+#include "macromd/io/output_start.hpp"
 #include "macromd/version.hpp"
 
 namespace macromd {
@@ -38,8 +39,19 @@ H5mdTrajectory<D>::H5mdTrajectory(std::int64_t interval, std::string path,
       needs_state_(macromd::needs_state(quantities_)),
       path_(std::move(path)),
       compression_(compression) {
-  file_ = std::make_unique<H5mdFile>(
-      part_path(), fmt::format("cannot write {} (kept as {})", path_, part_path()));
+  const std::string prefix = fmt::format("cannot write {} (kept as {})", path_, part_path());
+  if (output_start() == OutputStart::kContinue) {
+    // A resumed run: the file of the interrupted one goes on (read_state cuts it back). One the
+    // run had completed after its checkpoint grows on under its .part name again.
+    std::error_code ec;
+    if (!std::filesystem::exists(part_path(), ec) && std::filesystem::exists(path_, ec))
+      std::filesystem::rename(path_, part_path(), ec);
+    if (std::filesystem::exists(part_path(), ec)) {
+      file_ = std::make_unique<H5mdFile>(part_path(), prefix, H5mdFile::Existing{});
+      return;
+    }
+  }
+  file_ = std::make_unique<H5mdFile>(part_path(), prefix);
   // The header does not depend on the particles: a run that writes no frame still leaves a
   // file that says what it is.
   H5mdFile& f = *file_;
@@ -161,6 +173,40 @@ void H5mdTrajectory<D>::observe(const System<D>& system, const StepInfo<D>& info
     file_.reset();  // closes what can be closed; the file stays as .part
     throw;
   }
+}
+
+template <int D>
+void H5mdTrajectory<D>::write_state(StateWriter& out) const {
+  out.tag("h5md");
+  out.put(frames_);
+  out.put(last_step_);
+  out.put_vector(slot_ids_);
+}
+
+template <int D>
+void H5mdTrajectory<D>::read_state(StateReader& in, const System<D>& /*system*/) {
+  in.expect("h5md");
+  frames_ = in.get<std::int64_t>();
+  last_step_ = in.get<std::int64_t>();
+  slot_ids_ = in.get_vector<std::int64_t>();
+  if (frames_ == 0 || !file_) return;
+  // The series in the order first_frame() made them: the box's edges, then each column's.
+  const auto frames = static_cast<std::uint64_t>(frames_);
+  const std::uint64_t n = slot_ids_.size();
+  const std::string particles = kParticles;
+  (void)file_->reopen_series(particles + "/box/edges", H5mdFile::Type::kFloat64, {D, D}, frames);
+  for (const TrajectoryQuantity q : quantities_) {
+    if (time_independent(q)) continue;
+    const int width = column_width<D>(q);
+    std::vector<std::uint64_t> shape = {n};
+    if (width > 1 || q == TrajectoryQuantity::kPosition)
+      shape.push_back(static_cast<std::uint64_t>(width));
+    (void)file_->reopen_series(particles + "/" + element_name(q),
+                               q == TrajectoryQuantity::kId ? H5mdFile::Type::kInt64
+                                                            : H5mdFile::Type::kFloat64,
+                               shape, frames);
+  }
+  file_->flush();
 }
 
 template <int D>

@@ -67,6 +67,11 @@ class H5mdTrajectory final : public Observer<D> {
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] std::string part_path() const { return path_ + ".part"; }
 
+  // The frame count and the first frame's ids: a resumed run reopens the file, cuts its
+  // series back to that count and appends on.
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in, const System<D>& system) override;
+
  private:
   void first_frame(const TrajectoryFrame<D>& frame);
 

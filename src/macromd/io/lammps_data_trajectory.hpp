@@ -54,6 +54,10 @@ class LammpsDataTrajectory final : public Observer<D> {
 
   [[nodiscard]] bool needs_state() const override { return needs_state_; }
   void observe(const System<D>& system, const StepInfo<D>& info) override;
+  void write_state(StateWriter& out) const override { out.put<char>(settings_written_); }
+  void read_state(StateReader& in, const System<D>& /*system*/) override {
+    settings_written_ = in.get<char>() != 0;
+  }
 
  private:
   std::vector<TrajectoryQuantity> quantities_;

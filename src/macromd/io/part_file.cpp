@@ -10,11 +10,12 @@
 #include <system_error>
 
 #include "macromd/core/error.hpp"
+#include "macromd/io/output_start.hpp"
 
 namespace macromd {
 
 PartFile::PartFile(std::string path) : path_(std::move(path)) {
-  file_ = std::fopen(part_path().c_str(), "wb");
+  file_ = open_growing_file(part_path());
   if (!file_)
     throw RunError(fmt::format("cannot create {}: {}", part_path(), std::strerror(errno)));
 }

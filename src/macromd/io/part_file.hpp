@@ -12,7 +12,8 @@ namespace macromd {
 
 class PartFile {
  public:
-  // Creates (truncates) `path.part`. Throws RunError naming it if it cannot be created.
+  // Creates (truncates) `path.part`, or opens it at its end when a resumed run continues it
+  // (io/output_start.hpp). Throws RunError naming it if it cannot be opened.
   explicit PartFile(std::string path);
   // Closes `path.part` if still open, without renaming it: an incomplete run keeps its name.
   ~PartFile();
@@ -34,6 +35,8 @@ class PartFile {
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] std::string part_path() const { return path_ + ".part"; }
   [[nodiscard]] bool failed() const { return failed_; }
+  // Whether nothing is written yet (a resumed run continues a file that has its header).
+  [[nodiscard]] bool empty() const { return file_ && std::ftell(file_) == 0; }
 
  private:
   [[noreturn]] void fail(std::string_view what, std::string_view reason);

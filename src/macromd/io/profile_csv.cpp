@@ -81,6 +81,8 @@ void ProbeFile::write(const ProbeWindow& w) {
     if (error)
       throw RunError(fmt::format("cannot create the folder of {}: {}", path_, error.message()));
     file_ = std::make_unique<PartFile>(path_);
+  }
+  if (file_->empty()) {  // not when a resumed run continues the file
     fmt::format_to(put, "{}step,time,samples", header_);
     for (std::size_t k = 0; k < w.table.rows; ++k)
       for (const auto& c : w.table.columns) fmt::format_to(put, ",p{}.{}", k, c.name);

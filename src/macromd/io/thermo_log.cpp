@@ -10,6 +10,7 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/io/csv_field.hpp"
+#include "macromd/io/output_start.hpp"
 
 namespace macromd {
 
@@ -18,7 +19,7 @@ ThermoLog<D>::ThermoLog(std::int64_t interval, std::string csv_path, std::ostrea
     : Observer<D>(interval), csv_path_(std::move(csv_path)), table_(table) {
   if (csv_path_.empty()) return;
   const std::string part = csv_path_ + ".part";
-  csv_ = std::fopen(part.c_str(), "w");
+  csv_ = open_growing_file(part);  // kept and continued by a resumed run
   if (!csv_) throw RunError(fmt::format("cannot write {}: {}", part, std::strerror(errno)));
 }
 
@@ -145,6 +146,20 @@ void ThermoLog<D>::finish(const System<D>&) {
   if (ec)
     throw RunError(
         fmt::format("cannot rename {}.part to {}: {}", csv_path_, csv_path_, ec.message()));
+}
+
+template <int D>
+void ThermoLog<D>::write_state(StateWriter& out) const {
+  out.tag("thermo");
+  out.put<char>(header_written_);
+  out.put(rows_printed_);
+}
+
+template <int D>
+void ThermoLog<D>::read_state(StateReader& in, const System<D>& /*system*/) {
+  in.expect("thermo");
+  header_written_ = in.get<char>() != 0;
+  rows_printed_ = in.get<std::int64_t>();
 }
 
 template class ThermoLog<2>;

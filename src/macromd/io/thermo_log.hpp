@@ -36,6 +36,8 @@ class ThermoLog final : public Observer<D> {
 
   void observe(const System<D>& system, const StepInfo<D>& info) override;
   void finish(const System<D>& system) override;
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in, const System<D>& system) override;
 
   [[nodiscard]] const std::vector<Thermo<D>>& history() const { return history_; }
   // Printed before each table line (e.g. to clear a live progress line).

@@ -207,6 +207,30 @@ std::string format_vtu(const TrajectoryFrame<D>& frame) {
   return b.finish();
 }
 
+void write_pvd_entries(StateWriter& out, const std::vector<PvdEntry>& entries) {
+  out.tag("pvd");
+  out.put<std::uint64_t>(entries.size());
+  for (const PvdEntry& e : entries) {
+    out.put(e.time);
+    out.put(e.step);
+    out.put_string(e.file);
+  }
+}
+
+std::vector<PvdEntry> read_pvd_entries(StateReader& in) {
+  in.expect("pvd");
+  const auto count = in.get<std::uint64_t>();
+  std::vector<PvdEntry> entries;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    PvdEntry e;
+    e.time = in.get<double>();
+    e.step = in.get<std::int64_t>();
+    e.file = in.get_string();
+    entries.push_back(std::move(e));
+  }
+  return entries;
+}
+
 std::string format_pvd(const std::vector<PvdEntry>& entries) {
   fmt::memory_buffer out;
   const auto put = std::back_inserter(out);

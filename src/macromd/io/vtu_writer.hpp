@@ -42,6 +42,10 @@ struct PvdEntry {
   std::string file;  // relative to the .pvd file's folder
 };
 
+// The entries of a collection as a checkpoint keeps them.
+void write_pvd_entries(StateWriter& out, const std::vector<PvdEntry>& entries);
+[[nodiscard]] std::vector<PvdEntry> read_pvd_entries(StateReader& in);
+
 // A ParaView collection (`<VTKFile type="Collection">`) of `entries`, in their order.
 [[nodiscard]] std::string format_pvd(const std::vector<PvdEntry>& entries);
 
@@ -58,6 +62,10 @@ class VtuTrajectory final : public Observer<D> {
 
   [[nodiscard]] bool needs_state() const override { return needs_state_; }
   void observe(const System<D>& system, const StepInfo<D>& info) override;
+  void write_state(StateWriter& out) const override { write_pvd_entries(out, entries_); }
+  void read_state(StateReader& in, const System<D>& /*system*/) override {
+    entries_ = read_pvd_entries(in);
+  }
   void finish(const System<D>& system) override;
 
   [[nodiscard]] const std::string& pvd_path() const { return pvd_path_; }

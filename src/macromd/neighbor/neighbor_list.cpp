@@ -96,6 +96,39 @@ void NeighborList<D>::build(System<D>& system) {
 }
 
 template <int D>
+void NeighborList<D>::write_state(StateWriter& out) const {
+  out.tag("neighbor list");
+  out.put(rebuilds_);
+  out.put<std::uint64_t>(stride_);
+  out.put(exclusion_changes_at_build_);
+  for (int d = 0; d < D; ++d) out.put_vector(x_at_build_[d]);
+}
+
+template <int D>
+void NeighborList<D>::restore(StateReader& in, System<D>& system,
+                              const std::function<void()>& make_ghosts) {
+  in.expect("neighbor list");
+  const auto rebuilds = in.get<std::int64_t>();
+  stride_ = in.get<std::uint64_t>();
+  const auto exclusion_changes_at_build = in.get<std::int64_t>();
+  auto& p = system.particles;
+  const std::size_t n = p.n_local();
+  std::array<std::vector<double>, D> now;
+  for (int d = 0; d < D; ++d) {
+    std::vector<double> at_build = in.get_vector<double>();
+    if (at_build.size() != n || p.x[d].size() != n)
+      throw RunError("the saved neighbour list is of another number of particles");
+    now[d] = std::move(p.x[d]);
+    p.x[d] = std::move(at_build);
+  }
+  make_ghosts();
+  build(system);
+  for (int d = 0; d < D; ++d) std::copy(now[d].begin(), now[d].end(), p.x[d].begin());
+  rebuilds_ = rebuilds;
+  exclusion_changes_at_build_ = exclusion_changes_at_build;
+}
+
+template <int D>
 template <bool kExclude>
 bool NeighborList<D>::fill(const System<D>& system) {
   const auto& p = system.particles;

@@ -23,9 +23,11 @@
 // the rows; a change of those exclusions (a bond that broke, System::exclusion_changes) also
 // makes the list stale.
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <vector>
 
+#include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/domain/cell_grid.hpp"
 #include "macromd/neighbor/exclusions.hpp"
@@ -52,6 +54,15 @@ class NeighborList {
   [[nodiscard]] double cutoff() const { return cutoff_; }
   [[nodiscard]] double skin() const { return skin_; }
   [[nodiscard]] std::int64_t rebuilds() const { return rebuilds_; }
+
+  // What a checkpoint keeps of the list: the owned particles' positions at the last build (in
+  // today's order, which is the build's), the build count, row width and exclusion count. The
+  // rows themselves are not kept: restore() builds them again from those positions, exactly as
+  // they were, so that a resumed run rebuilds at the same steps and sums forces in the same
+  // order. restore() needs the particles read back and the ghosts of the saved positions made:
+  // `make_ghosts` is called with the owned positions set to them.
+  void write_state(StateWriter& out) const;
+  void restore(StateReader& in, System<D>& system, const std::function<void()>& make_ghosts);
 
   // Number of neighbours of owned particle i, and the m-th of them.
   [[nodiscard]] std::uint32_t count(std::size_t i) const { return count_[i]; }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/observe/damage.hpp"
 #include "macromd/observe/tool_ledger.hpp"
@@ -45,6 +46,17 @@ class Observer {
   virtual void observe(const System<D>& system, const StepInfo<D>& info) = 0;
   // Called once when the run is over (or stops on an error): complete and rename files.
   virtual void finish(const System<D>&) {}
+
+  // What a checkpoint keeps of the observer, so that a resumed run writes the rest of its
+  // files as the uninterrupted run would (frame lists, partial averages, whether a header is
+  // written). The files themselves are cut back to the checkpoint by the resume
+  // (io/output_files.hpp) and opened to append (io/output_start.hpp). An observer that keeps
+  // nothing across steps writes nothing; one that writes no file either (a progress display,
+  // which a resumed run may show or not) is left out of checkpoints.
+  [[nodiscard]] virtual bool in_checkpoint() const { return true; }
+  virtual void write_state(StateWriter& /*out*/) const {}
+  // `system` is the restored one (what a lazily made grid is made from).
+  virtual void read_state(StateReader& /*in*/, const System<D>& /*system*/) {}
 
  private:
   std::int64_t interval_;

@@ -1,3 +1,4 @@
+#include "macromd/render/text_style.hpp"
 #include "macromd/render/field_map.hpp"
 
 #include <cairo.h>
@@ -145,7 +146,7 @@ std::string render_field_map(const FieldPlane& p, const std::string& title,
   cairo_t* cr = context.get();
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  set_text_style(cr);
 
   // Layout: title on top, the map keeping the box's aspect ratio, the colour bar on the right.
   const double font = std::clamp(std::round(std::min(width, height) / 40.0), 9.0, 28.0);

@@ -1,3 +1,4 @@
+#include "macromd/render/text_style.hpp"
 #include "macromd/render/frame_renderer.hpp"
 
 #include <fmt/format.h>
@@ -528,13 +529,7 @@ void annotate(cairo_surface_t* surface, const FrameLayout& layout, const Metrics
     cairo_rectangle(cr, sb.x, sb.y, sb.width, sb.height);
     cairo_fill(cr);
   }
-  // Unhinted outlines: glyph shapes then do not snap to this machine's pixel grid settings.
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_set_font_options(cr, options);
-  cairo_font_options_destroy(options);
+  set_text_style(cr);
   for (const TextBox& label : layout.labels) {
     if (layout.empty && &label == &layout.labels.back()) {  // the note
       cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);

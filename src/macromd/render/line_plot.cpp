@@ -1,3 +1,4 @@
+#include "macromd/render/text_style.hpp"
 #include "macromd/render/line_plot.hpp"
 
 #include <cairo.h>
@@ -87,7 +88,7 @@ std::string render_line_plot(const LinePlot& plot) {
   cairo_t* cr = context.get();
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  set_text_style(cr);
 
   const double left = 90, right = 200, top = 50, bottom = 70;
   const double pw = plot.width - left - right, ph = plot.height - top - bottom;

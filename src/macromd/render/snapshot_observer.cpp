@@ -278,6 +278,23 @@ std::unique_ptr<Observer<D>> make_image_writer(const OutputSpec& spec, const std
                                                scenario_name);
 }
 
+template <int D>
+void SnapshotObserver<D>::write_state(StateWriter& out) const {
+  out.tag("images");
+  out.put<std::uint64_t>(frames_.size());
+  for (const std::string& path : frames_)
+    out.put_string(std::filesystem::path(path).filename().string());
+}
+
+template <int D>
+void SnapshotObserver<D>::read_state(StateReader& in, const System<D>& /*system*/) {
+  in.expect("images");
+  const auto count = in.get<std::uint64_t>();
+  frames_.clear();
+  const std::filesystem::path dir = frames_directory();
+  for (std::uint64_t k = 0; k < count; ++k) frames_.push_back((dir / in.get_string()).string());
+}
+
 template class SnapshotObserver<2>;
 template class SnapshotObserver<3>;
 template std::unique_ptr<Observer<2>> make_image_writer<2>(const OutputSpec&, const std::string&,

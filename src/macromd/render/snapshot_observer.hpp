@@ -53,6 +53,9 @@ class SnapshotObserver final : public Observer<D> {
   // Makes the movie from two or more frames when asked for and ffmpeg is on PATH; otherwise,
   // or when ffmpeg fails, says so in one line on stderr. Never throws for the movie.
   void finish(const System<D>& system) override;
+  // The frames so far (by file name: a resumed run may name its directory differently).
+  void write_state(StateWriter& out) const override;
+  void read_state(StateReader& in, const System<D>& system) override;
 
   [[nodiscard]] const std::vector<std::string>& frames() const { return frames_; }
   [[nodiscard]] std::string frames_directory() const;

@@ -82,6 +82,7 @@ const Names kFieldKeys = schema_keys("output.field");
 const Names kProfileKeys = schema_keys("output.profile");
 const Names kProbeKeys = schema_keys("output.probe");
 const Names kUnitsKeys = schema_keys("units");
+const Names kCheckpointKeys = schema_keys("output.checkpoint");
 const Names kUnitsDirectKeys = {"sigma", "epsilon", "mass"};
 const Names kUnitsMacroKeys = {"body",    "size",        "spacing",
                                "density", "sound_speed", "youngs_modulus"};
@@ -1001,7 +1002,20 @@ class Validator {
       out.profiles.push_back(read_checked_later(t, kProfileKeys, "csv", "profile"));
     for (const auto& t : r.tables("probe"))
       out.probes.push_back(read_checked_later(t, kProbeKeys, "csv", "probe"));
+    if (r.has("checkpoint")) read_checkpoint(r.sub("checkpoint", "[output.checkpoint]"));
     out.origin = r.origin();
+  }
+
+  void read_checkpoint(const TableReader& r) {
+    CheckpointSettings& c = scenario_.output.checkpoint;
+    r.allow_only(kCheckpointKeys);
+    c.every = r.integer("every").value_or(c.every);
+    r.check(c.every >= 0, "every", fmt::format("must be >= 0, got {}", c.every),
+            "0 writes no checkpoint by steps");
+    c.minutes = non_negative(r, "minutes", c.minutes);
+    c.keep = r.integer("keep").value_or(c.keep);
+    r.check(c.keep >= 1, "keep", fmt::format("must be >= 1, got {}", c.keep));
+    c.origin = r.origin();
   }
 
   // [units]: either sigma, epsilon and mass, or a macroscopic description of one body (size or

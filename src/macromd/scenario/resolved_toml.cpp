@@ -253,6 +253,9 @@ std::string to_resolved_toml(const Scenario& s) {
   append_checked_later(out, "field", s.output.fields);
   append_checked_later(out, "profile", s.output.profiles);
   append_checked_later(out, "probe", s.output.probes);
+  out += fmt::format("\n[output.checkpoint]\nevery = {}\nminutes = {}\nkeep = {}\n",
+                     s.output.checkpoint.every, toml_float(s.output.checkpoint.minutes),
+                     s.output.checkpoint.keep);
   if (s.units) out += units_text(*s.units);
   return out;
 }

@@ -191,6 +191,16 @@ struct OutputSpec {    // one trajectory / field / image output
   Origin origin;
 };
 
+// [output.checkpoint] (docs/reliability.md): the state a killed run resumes from
+// (`macromd resume`), written every `every` steps and every `minutes` of wall time (0: not by
+// that measure), and always when a run is stopped by SIGINT or SIGTERM; the newest `keep` stay.
+struct CheckpointSettings {
+  std::int64_t every = 0;
+  double minutes = 30.0;
+  std::int64_t keep = 2;
+  Origin origin;
+};
+
 struct OutputSection {
   std::int64_t thermo = 100;
   // Contacts (observe/damage.hpp): pairs closer than contact_distance pair sigma; fragments
@@ -208,6 +218,7 @@ struct OutputSection {
   std::vector<OutputSpec> images;
   std::vector<OutputSpec> profiles;  // a field along a line (docs/fields.md)
   std::vector<OutputSpec> probes;    // fields at points over time (docs/fields.md)
+  CheckpointSettings checkpoint;
   Origin origin;
 };
 
