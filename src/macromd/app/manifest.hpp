@@ -42,6 +42,10 @@ struct Manifest {
   // run had more than one.
   int ranks = 1;
   std::string processors;
+  // A resumed run (`macromd resume`): the step and checkpoint it continued from, written as
+  // "resumed"; steps counts the whole run, wall_seconds and atom_steps_per_second this process.
+  std::optional<std::int64_t> resumed_at_step;
+  std::string resumed_from;
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);
