@@ -68,8 +68,8 @@ void expect_same_outputs(const fs::path& expected, const fs::path& actual,
   for (const auto& [name, bytes] : b) names_b.push_back(name);
   ASSERT_EQ(names_a, names_b) << "the resumed run wrote other files";
   for (const auto& [name, bytes] : a)
-    EXPECT_TRUE(bytes == b.at(name)) << name << " differs (" << bytes.size() << " against "
-                                     << b.at(name).size() << " bytes)";
+    EXPECT_TRUE(bytes == b.at(name))
+        << name << " differs (" << bytes.size() << " against " << b.at(name).size() << " bytes)";
 }
 
 nlohmann::json manifest_of(const fs::path& run) {
@@ -191,8 +191,8 @@ class ResumeFixture : public ::testing::Test {
   // The uninterrupted run, without checkpoints.
   fs::path reference(const Case& c) {
     const fs::path out = dir_.path() / (c.name + "-reference");
-    const auto r = run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets,
-                                           out.string()));
+    const auto r =
+        run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets, out.string()));
     EXPECT_EQ(r.status, 0) << r.output;
     return out;
   }
@@ -204,9 +204,8 @@ class ResumeFixture : public ::testing::Test {
 void expect_resumes_from_every_checkpoint(const Case& c, const fs::path& ref, const fs::path& root,
                                           int every) {
   const fs::path out = root / (c.name + "-checkpointed");
-  const std::string sets =
-      fmt::format("{} --set output.checkpoint.every={} --set output.checkpoint.keep=1000", c.sets,
-                  every);
+  const std::string sets = fmt::format(
+      "{} --set output.checkpoint.every={} --set output.checkpoint.keep=1000", c.sets, every);
   const auto r =
       run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, sets, out.string()));
   ASSERT_EQ(r.status, 0) << r.output;
@@ -248,6 +247,21 @@ TEST_F(ResumeFixture, BondedFallingSheet) {
   expect_resumes_from_every_checkpoint(c, reference(c), dir_.path(), 150);
 }
 
+// Checkpoints by wall time: a few milliseconds apart here (30 minutes by default). Where they
+// fall depends on the machine's speed, and still the results do not.
+TEST_F(ResumeFixture, CheckpointsByWallTimeChangeNothing) {
+  const Case c{"minutes", write_scenario(everything_scenario()).string(), ""};
+  const fs::path ref = reference(c);
+  const fs::path out = dir_.path() / "by-minutes";
+  const auto r = run_macromd(
+      fmt::format("run --quiet {} --out {} --set output.checkpoint.minutes=0.0002 --set "
+                  "output.checkpoint.keep=1000",
+                  c.scenario, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_GE(checkpoints_of(out).size(), 2u);
+  expect_same_outputs(ref, out, /*other_checkpoints=*/true);
+}
+
 // Starts `macromd run` in the background; its output goes to `log`.
 pid_t start(const std::vector<std::string>& arguments, const fs::path& log) {
   std::fflush(nullptr);
@@ -283,8 +297,8 @@ std::string long_everything() {
 }
 
 // Stops a run with `signal_number` while it writes, and resumes it.
-void expect_signal_then_resume(const fs::path& root, const fs::path& scenario,
-                               const fs::path& ref, int signal_number, int expected_status) {
+void expect_signal_then_resume(const fs::path& root, const fs::path& scenario, const fs::path& ref,
+                               int signal_number, int expected_status) {
   const fs::path out = root / fmt::format("signal-{}", signal_number);
   const fs::path log = root / "log.txt";
   const pid_t pid = start({"run", "--quiet", scenario.string(), "--out", out.string()}, log);
@@ -345,8 +359,8 @@ TEST_F(ResumeFixture, ADamagedOrTruncatedCheckpointIsRejectedAndThePreviousOneUs
   const fs::path ref = reference(c);
   for (const bool truncate : {false, true}) {
     const fs::path out = dir_.path() / fmt::format("damaged-{}", truncate);
-    const auto r = run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets,
-                                           out.string()));
+    const auto r =
+        run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets, out.string()));
     ASSERT_EQ(r.status, 0) << r.output;
     const std::vector<fs::path> kept = checkpoints_of(out);
     ASSERT_EQ(kept.size(), 2u) << "keep = 2 by default";

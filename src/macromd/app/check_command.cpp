@@ -107,6 +107,15 @@ int check_scenario(const Scenario& scenario, const CommonOptions& options) {
   fmt::print("time per step: {:.3g} ms (measured over {} steps on {} thread(s)); whole run ~{}\n",
              per_step * 1e3, trial, omp_get_max_threads(),
              format_duration(per_step * scenario.total_steps()));
+  const CheckpointSettings& c = scenario.output.checkpoint;
+  std::vector<std::string> when;
+  if (c.every > 0) when.push_back(fmt::format("every {} steps", c.every));
+  if (c.minutes > 0) when.push_back(fmt::format("every {} minutes", c.minutes));
+  when.push_back("at SIGINT/SIGTERM");
+  std::string joined;
+  for (const std::string& w : when) joined += (joined.empty() ? "" : ", ") + w;
+  fmt::print("checkpoints: {}, the newest {} kept (macromd resume continues from them)\n", joined,
+             c.keep);
   fmt::print("ok\n");
   return 0;
 }

@@ -17,8 +17,7 @@ std::string folder_of(const std::string& run_dir) {
 
 const std::string& section(const Checkpoint& c, const std::string& path, const char* name) {
   const std::string* bytes = c.find(name);
-  if (!bytes)
-    throw CheckpointError(fmt::format("checkpoint {} has no '{}' section", path, name));
+  if (!bytes) throw CheckpointError(fmt::format("checkpoint {} has no '{}' section", path, name));
   return *bytes;
 }
 
@@ -61,7 +60,8 @@ std::string Checkpointing<D>::write(const Simulation<D>& sim, const RunPosition&
   sim.write_state(engine);
   StateWriter outputs;
   write_output_records(outputs, record_output_files(run_dir_));
-  c.sections = {{"position", where.bytes()}, {"engine", engine.bytes()}, {"outputs", outputs.bytes()}};
+  c.sections = {
+      {"position", where.bytes()}, {"engine", engine.bytes()}, {"outputs", outputs.bytes()}};
   const std::string path = store_.write(c);
   last_ = std::chrono::steady_clock::now();
   return path;

@@ -22,7 +22,7 @@ namespace macromd {
 
 // Where a run stands between two steps.
 struct RunPosition {
-  std::size_t stage = 0;       // the stage being run (or just finished)
+  std::size_t stage = 0;        // the stage being run (or just finished)
   std::int64_t stage_done = 0;  // steps of it done
   std::int64_t first_step = 0;  // the step the run started at
 };

@@ -122,9 +122,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
               << " before the run started; nothing was written\n";
     return 128 + signal_number;
   }
-  const RunDirectory held = resume ? RunDirectory::reopen(dir)
-                                   : RunDirectory::create(dir, options.force,
-                                                          RunDirectoryKind::kRun, inputs);
+  const RunDirectory held =
+      resume ? RunDirectory::reopen(dir)
+             : RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs);
   const auto in_dir = [&dir](const char* file) {
     return (std::filesystem::path(dir) / file).string();
   };
@@ -208,8 +208,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
     try {
       sim.restore(state);
     } catch (const RunError& e) {
-      throw CheckpointError(
-          fmt::format("checkpoint {}: {}", resume->checkpoint.path, e.what()));
+      throw CheckpointError(fmt::format("checkpoint {}: {}", resume->checkpoint.path, e.what()));
     }
   }
   if (!options.quiet) {
@@ -316,8 +315,7 @@ int resume_command(const ResumeOptions& options) {
   run.max_memory = options.max_memory;
   run.command_line = options.command_line;
   run.threads = options.threads;
-  return with_dimension(scenario,
-                        [&]<int D>() { return run_scenario<D>(scenario, run, &from); });
+  return with_dimension(scenario, [&]<int D>() { return run_scenario<D>(scenario, run, &from); });
 }
 
 int run_command(const RunOptions& options) {

@@ -138,8 +138,8 @@ void Particles<D>::read_state(StateReader& in) {
   n_local_ = id.size();
   bool consistent = species.size() == n_local_ && group.size() == n_local_;
   for (int d = 0; d < D; ++d)
-    consistent = consistent && x[d].size() == n_local_ && v[d].size() == n_local_ &&
-                 f[d].size() == n_local_;
+    consistent =
+        consistent && x[d].size() == n_local_ && v[d].size() == n_local_ && f[d].size() == n_local_;
   if (!consistent) throw RunError("the saved particle columns differ in length");
   pe.assign(n_local_, 0.0);
   for (auto& column : virial) column.assign(n_local_, 0.0);

@@ -303,8 +303,7 @@ void Simulation<D>::restore(StateReader& in) {
   integrator_.set_clock_origin(origin_step, origin_time);
   const double range = neighbors_.cutoff() + neighbors_.skin();
   // The rows of the last build, from the positions it saw: the same ghosts, the same order.
-  neighbors_.restore(in, system_,
-                     [&] { halo_->build(system_.particles, system_.box, range); });
+  neighbors_.restore(in, system_, [&] { halo_->build(system_.particles, system_.box, range); });
   halo_->update(system_.particles);  // the ghosts follow today's positions
   if (in.get<std::uint64_t>() != operations_.size())
     throw RunError("the saved state has another set of step operations");

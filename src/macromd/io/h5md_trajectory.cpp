@@ -201,10 +201,10 @@ void H5mdTrajectory<D>::read_state(StateReader& in, const System<D>& /*system*/)
     std::vector<std::uint64_t> shape = {n};
     if (width > 1 || q == TrajectoryQuantity::kPosition)
       shape.push_back(static_cast<std::uint64_t>(width));
-    (void)file_->reopen_series(particles + "/" + element_name(q),
-                               q == TrajectoryQuantity::kId ? H5mdFile::Type::kInt64
-                                                            : H5mdFile::Type::kFloat64,
-                               shape, frames);
+    (void)file_->reopen_series(
+        particles + "/" + element_name(q),
+        q == TrajectoryQuantity::kId ? H5mdFile::Type::kInt64 : H5mdFile::Type::kFloat64, shape,
+        frames);
   }
   file_->flush();
 }

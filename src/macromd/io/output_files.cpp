@@ -35,7 +35,8 @@ bool hash_prefix(const std::string& path, std::uint64_t length, std::uint64_t& h
   std::uint64_t done = 0;
   bool ok = true;
   while (done < length) {
-    const ssize_t n = ::read(fd, block.data(), std::min<std::uint64_t>(block.size(), length - done));
+    const ssize_t n =
+        ::read(fd, block.data(), std::min<std::uint64_t>(block.size(), length - done));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       ok = false;
@@ -112,9 +113,9 @@ void restore_output_files(const std::string& run_dir,
           "cannot resume: {} was written before the checkpoint and is gone", path.string()));
     const std::uint64_t length = fs::file_size(path, ec);
     if (ec || length < r.length)
-      throw CheckpointError(fmt::format(
-          "cannot resume: {} is shorter ({} bytes) than at the checkpoint ({} bytes)",
-          path.string(), ec ? 0 : length, r.length));
+      throw CheckpointError(
+          fmt::format("cannot resume: {} is shorter ({} bytes) than at the checkpoint ({} bytes)",
+                      path.string(), ec ? 0 : length, r.length));
     if (length > r.length && ::truncate(path.c_str(), static_cast<off_t>(r.length)) != 0)
       throw RunError(fmt::format("cannot cut {} back to the checkpoint: {}", path.string(),
                                  std::strerror(errno)));
@@ -122,9 +123,9 @@ void restore_output_files(const std::string& run_dir,
     if (!hash_prefix(path.string(), r.length, hash))
       throw RunError(fmt::format("cannot read {}: {}", path.string(), std::strerror(errno)));
     if (hash != r.hash)
-      throw CheckpointError(fmt::format(
-          "cannot resume: {} differs from what the run had written at the checkpoint",
-          path.string()));
+      throw CheckpointError(
+          fmt::format("cannot resume: {} differs from what the run had written at the checkpoint",
+                      path.string()));
   }
 }
 

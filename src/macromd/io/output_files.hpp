@@ -32,7 +32,6 @@ void write_output_records(StateWriter& out, const std::vector<OutputFileRecord>&
 // Throws CheckpointError (exit 2) naming a file that is missing, shorter than at the checkpoint
 // or different in its recorded bytes: the directory was changed since, and the run cannot
 // continue it faithfully.
-void restore_output_files(const std::string& run_dir,
-                          const std::vector<OutputFileRecord>& records);
+void restore_output_files(const std::string& run_dir, const std::vector<OutputFileRecord>& records);
 
 }  // namespace macromd

@@ -23,8 +23,8 @@
 // the rows; a change of those exclusions (a bond that broke, System::exclusion_changes) also
 // makes the list stale.
 #include <array>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "macromd/core/state_stream.hpp"

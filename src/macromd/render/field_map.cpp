@@ -1,4 +1,3 @@
-#include "macromd/render/text_style.hpp"
 #include "macromd/render/field_map.hpp"
 
 #include <cairo.h>
@@ -13,6 +12,7 @@
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/render/colormap.hpp"
+#include "macromd/render/text_style.hpp"
 
 namespace macromd {
 namespace {

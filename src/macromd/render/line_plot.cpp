@@ -1,4 +1,3 @@
-#include "macromd/render/text_style.hpp"
 #include "macromd/render/line_plot.hpp"
 
 #include <cairo.h>
@@ -12,6 +11,7 @@
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/render/colormap.hpp"
+#include "macromd/render/text_style.hpp"
 
 namespace macromd {
 namespace {
