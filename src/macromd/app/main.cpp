@@ -11,6 +11,7 @@
 #include "macromd/app/keys_command.hpp"
 #include "macromd/app/stop_signals.hpp"
 #include "macromd/app/sweep_command.hpp"
+#include "macromd/app/thread_policy.hpp"
 #include "macromd/app/view/view_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
@@ -46,6 +47,7 @@ int run_demo(int cells, std::int64_t steps, std::int64_t interval) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  apply_thread_policy(argv);  // may execute macromd again, with OMP_WAIT_POLICY=PASSIVE
   ignore_file_size_signal();  // a file-size limit becomes a write error naming the file
   CLI::App app{"macromd: macro-scale molecular dynamics with quasi-particles"};
   app.set_version_flag("--version", fmt::format("macromd {} ({})", kVersion, kGitCommit));

@@ -25,6 +25,7 @@ std::string manifest_json(const Manifest& m) {
       {"dimension", m.dimension},
       {"seed", m.seed},
       {"threads", m.threads},
+      {"omp_wait_policy", m.omp_wait_policy},
       {"host", m.host},
       {"start_time", m.start_time},
       {"end_time", m.end_time},

@@ -18,6 +18,7 @@ struct Manifest {
   int dimension = 2;
   std::uint64_t seed = 0;
   int threads = 1;
+  std::string omp_wait_policy;  // as the run's threads wait (app/thread_policy.hpp)
   std::string host;
   std::string start_time;  // ISO 8601, UTC
   std::string end_time;

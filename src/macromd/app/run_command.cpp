@@ -146,6 +146,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
   manifest.dimension = D;
   manifest.seed = scenario.simulation.seed;
   manifest.threads = omp_get_max_threads();
+  const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
+  manifest.omp_wait_policy = wait_policy ? wait_policy : "libgomp's default (spin, then sleep)";
   manifest.host = host_name();
   manifest.start_time = utc_now_iso8601();
   manifest.particles = static_cast<std::int64_t>(particles);
