@@ -23,29 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Format {
-  std::string_view name;
-  std::string_view default_file;
-  std::string_view option;  // the format's own option besides `file`, or empty
-};
-
-constexpr Format kFormats[] = {
-    {"extxyz", "trajectory.extxyz", ""}, {"lammps-dump", "trajectory.dump", ""},
-    {"vtu", "trajectory.pvd", ""},       {"h5md", "trajectory.h5", "compression"},
-    {"lammps-data", "lammps", "final"},
-};
-
-[[nodiscard]] const Format& find_format(const OutputSpec& spec) {
-  for (const Format& f : kFormats)
-    if (f.name == spec.format) return f;
-  // The formats the parser allows (scenario/schema.cpp), each of which has a row above.
-  const std::vector<std::string>& names = schema_choices("output.trajectory", "format");
-  const std::vector<std::string> all_but_last(names.begin(), names.end() - 1);
-  throw InputError(fmt::format("'{}' is not a trajectory format", spec.format),
-                   spec.origin.of("format"),
-                   fmt::format("use {} or {}", join(all_but_last), names.back()));
-}
-
 // The value of option `key` (TOML text) parsed as TOML, or nullopt when it is not of type T.
 template <class T>
 [[nodiscard]] std::optional<T> option_value(const OutputSpec& spec, const std::string& key) {
@@ -99,7 +76,94 @@ void check_lammps_data_columns(const OutputSpec& spec,
       spec.origin.of(key), fmt::format("write {} = \"name\"", key));
 }
 
+// The trajectory formats: one row each. A format is its writer (an Observer), its row here and
+// its name in the schema's `format` choices (scenario/schema.cpp; TrajectoryFormats.* checks
+// that the two lists agree).
+template <int D>
+using WriterMaker = std::unique_ptr<Observer<D>> (*)(const OutputSpec& spec,
+                                                     const std::string& path,
+                                                     const std::vector<TrajectoryQuantity>& columns);
+
+struct Format {
+  std::string_view name;
+  std::string_view default_file;
+  std::string_view option;  // the format's own option besides `file`, or empty
+  // Checks the format's own options and columns (InputError at the key); may be null.
+  void (*check)(const OutputSpec& spec);
+  // The extension a `file` must have, and why (empty: any).
+  std::string_view extension, extension_reason;
+  WriterMaker<2> make_2d;
+  WriterMaker<3> make_3d;
+};
+
+template <int D>
+std::unique_ptr<Observer<D>> make_extxyz(const OutputSpec& spec, const std::string& path,
+                                         const std::vector<TrajectoryQuantity>& columns) {
+  return std::make_unique<ExtxyzTrajectory<D>>(spec.every, path, columns);
+}
+template <int D>
+std::unique_ptr<Observer<D>> make_lammps_dump(const OutputSpec& spec, const std::string& path,
+                                              const std::vector<TrajectoryQuantity>& columns) {
+  return std::make_unique<LammpsDumpTrajectory<D>>(spec.every, path, columns);
+}
+// The .pvd collection at `path`, its frames in the folder of the same name without .pvd.
+template <int D>
+std::unique_ptr<Observer<D>> make_vtu(const OutputSpec& spec, const std::string& path,
+                                      const std::vector<TrajectoryQuantity>& columns) {
+  fs::path frames = path;
+  frames.replace_extension();
+  return std::make_unique<VtuTrajectory<D>>(spec.every, path, frames.string(),
+                                            frames.filename().generic_string(), columns);
+}
+template <int D>
+std::unique_ptr<Observer<D>> make_h5md(const OutputSpec& spec, const std::string& path,
+                                       const std::vector<TrajectoryQuantity>& columns) {
+  return std::make_unique<H5mdTrajectory<D>>(spec.every, path, columns, h5md_compression(spec));
+}
+template <int D>
+std::unique_ptr<Observer<D>> make_lammps_data(const OutputSpec& spec, const std::string& path,
+                                              const std::vector<TrajectoryQuantity>& columns) {
+  return std::make_unique<LammpsDataTrajectory<D>>(spec.every, path, lammps_data_final(spec),
+                                                   columns);
+}
+
+void check_h5md(const OutputSpec& spec) { (void)h5md_compression(spec); }
+void check_lammps_data(const OutputSpec& spec) {
+  (void)lammps_data_final(spec);
+  check_lammps_data_columns(spec, parse_trajectory_columns(spec.columns, spec.origin));
+}
+
+constexpr std::string_view kPvdReason =
+    "it names the ParaView collection; the frames go to the folder of the same name without .pvd";
+
+const Format kFormats[] = {
+    {"extxyz", "trajectory.extxyz", "", nullptr, "", "", &make_extxyz<2>, &make_extxyz<3>},
+    {"lammps-dump", "trajectory.dump", "", nullptr, "", "", &make_lammps_dump<2>,
+     &make_lammps_dump<3>},
+    {"vtu", "trajectory.pvd", "", nullptr, ".pvd", kPvdReason, &make_vtu<2>, &make_vtu<3>},
+    {"h5md", "trajectory.h5", "compression", &check_h5md, "", "", &make_h5md<2>, &make_h5md<3>},
+    {"lammps-data", "lammps", "final", &check_lammps_data, "", "", &make_lammps_data<2>,
+     &make_lammps_data<3>},
+};
+
+[[nodiscard]] const Format& find_format(const OutputSpec& spec) {
+  for (const Format& f : kFormats)
+    if (f.name == spec.format) return f;
+  // The formats the parser allows (scenario/schema.cpp), each of which has a row above.
+  const std::vector<std::string>& names = schema_choices("output.trajectory", "format");
+  const std::vector<std::string> all_but_last(names.begin(), names.end() - 1);
+  throw InputError(fmt::format("'{}' is not a trajectory format", spec.format),
+                   spec.origin.of("format"),
+                   fmt::format("use {} or {}", join(all_but_last), names.back()));
+}
+
 }  // namespace
+
+std::vector<std::string> trajectory_format_names() {
+  std::vector<std::string> names;
+  for (const Format& f : kFormats) names.emplace_back(f.name);
+  return names;
+}
 
 std::string trajectory_file(const OutputSpec& spec) {
   const Format& format = find_format(spec);
@@ -110,11 +174,7 @@ std::string trajectory_file(const OutputSpec& spec) {
                        format.option.empty()
                            ? std::string("its only option is file = \"name\"")
                            : fmt::format("its options are file and {}", format.option));
-  if (spec.format == "h5md") (void)h5md_compression(spec);
-  if (spec.format == "lammps-data") {
-    (void)lammps_data_final(spec);
-    check_lammps_data_columns(spec, parse_trajectory_columns(spec.columns, spec.origin));
-  }
+  if (format.check) format.check(spec);
   if (!spec.options.contains("file")) return std::string(format.default_file);
   const std::string file = option_string(spec, "file");
   const fs::path path(file);
@@ -124,11 +184,10 @@ std::string trajectory_file(const OutputSpec& spec) {
     throw InputError(
         fmt::format("trajectory file '{}' is not a file name inside the run directory", file),
         spec.origin.of("file"), "write a relative path without '..', e.g. \"traj.extxyz\"");
-  if (spec.format == "vtu" && path.extension() != ".pvd")
-    throw InputError(fmt::format("vtu trajectory file '{}' must end in .pvd", file),
-                     spec.origin.of("file"),
-                     "it names the ParaView collection; the frames go to the folder of the same "
-                     "name without .pvd");
+  if (!format.extension.empty() && path.extension() != format.extension)
+    throw InputError(fmt::format("{} trajectory file '{}' must end in {}", format.name, file,
+                                 format.extension),
+                     spec.origin.of("file"), std::string(format.extension_reason));
   return path.lexically_normal().generic_string();
 }
 
@@ -148,20 +207,11 @@ std::unique_ptr<Observer<D>> make_trajectory_writer(const OutputSpec& spec,
   if (ec)
     throw RunError(
         fmt::format("cannot create folder {}: {}", path.parent_path().string(), ec.message()));
-  if (spec.format == "extxyz")
-    return std::make_unique<ExtxyzTrajectory<D>>(spec.every, path.string(), columns);
-  if (spec.format == "lammps-dump")
-    return std::make_unique<LammpsDumpTrajectory<D>>(spec.every, path.string(), columns);
-  if (spec.format == "h5md")
-    return std::make_unique<H5mdTrajectory<D>>(spec.every, path.string(), columns,
-                                               h5md_compression(spec));
-  if (spec.format == "lammps-data")
-    return std::make_unique<LammpsDataTrajectory<D>>(spec.every, path.string(),
-                                                     lammps_data_final(spec), columns);
-  fs::path frames = path;
-  frames.replace_extension();
-  return std::make_unique<VtuTrajectory<D>>(spec.every, path.string(), frames.string(),
-                                            frames.filename().generic_string(), columns);
+  const Format& format = find_format(spec);
+  if constexpr (D == 2)
+    return format.make_2d(spec, path.string(), columns);
+  else
+    return format.make_3d(spec, path.string(), columns);
 }
 
 template std::unique_ptr<Observer<2>> make_trajectory_writer<2>(const OutputSpec&,

@@ -16,6 +16,7 @@
 // lammps-data: `final`, a boolean (one final.data instead of a file per frame).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "macromd/observe/observer.hpp"
 #include "macromd/scenario/scenario.hpp"
@@ -26,6 +27,8 @@ namespace macromd {
 // the offending key of spec.origin on an unknown format, an unknown or bad option, a bad `file`,
 // or (lammps-data) a column the format cannot hold.
 [[nodiscard]] std::string trajectory_file(const OutputSpec& spec);
+// The formats the factory writes, in its table's order (the schema's choices must be these).
+[[nodiscard]] std::vector<std::string> trajectory_format_names();
 
 // The writer of `spec`, writing into `run_dir` (which must exist; subfolders the files need are
 // created). Throws InputError at spec.origin (format, columns, every, options) for a spec that
