@@ -76,6 +76,13 @@ nlohmann::json manifest_of(const fs::path& run) {
   return nlohmann::json::parse(slurp(run / "manifest.json"));
 }
 
+// What a run killed outright leaves in its manifest: "running".
+void mark_killed(const fs::path& run) {
+  nlohmann::json m = manifest_of(run);
+  m["status"] = "running";
+  std::ofstream(run / "manifest.json") << m.dump();
+}
+
 std::vector<fs::path> checkpoints_of(const fs::path& run) {
   std::vector<fs::path> files;
   if (!fs::exists(run / "checkpoints")) return files;
@@ -218,6 +225,7 @@ void expect_resumes_from_every_checkpoint(const Case& c, const fs::path& ref, co
     fs::copy(out, copy, fs::copy_options::recursive);
     for (std::size_t newer = k + 1; newer < all.size(); ++newer)
       fs::remove(copy / "checkpoints" / all[newer].filename());
+    mark_killed(copy);
     const auto resumed = run_macromd("resume --quiet " + copy.string());
     ASSERT_EQ(resumed.status, 0) << resumed.output;
     expect_same_outputs(out, copy);
@@ -370,6 +378,7 @@ TEST_F(ResumeFixture, ADamagedOrTruncatedCheckpointIsRejectedAndThePreviousOneUs
     else
       bytes[bytes.size() / 3] ^= 0x10;
     std::ofstream(kept.back(), std::ios::binary | std::ios::trunc) << bytes;
+    mark_killed(out);
     const auto resumed = run_macromd("resume --quiet " + out.string());
     ASSERT_EQ(resumed.status, 0) << resumed.output;
     EXPECT_NE(resumed.output.find(truncate ? "is truncated" : "is damaged"), std::string::npos)
@@ -398,6 +407,7 @@ TEST_F(ResumeFixture, H5mdDatasetsMatchAfterAResume) {
   const std::vector<fs::path> all = checkpoints_of(out);
   ASSERT_GE(all.size(), 4u);
   for (std::size_t newer = 3; newer < all.size(); ++newer) fs::remove(all[newer]);
+  mark_killed(out);
   const auto resumed = run_macromd("resume --quiet " + out.string());
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(manifest_of(out)["resumed"]["step"], 210);
@@ -443,6 +453,12 @@ TEST_F(ResumeFixture, ACheckpointOfAnotherScenarioIsRefused) {
                                     scenario.string(), b.string()))
                 .status,
             0);
+  const auto complete = run_macromd("resume " + b.string());
+  EXPECT_EQ(complete.status, 2) << complete.output;
+  EXPECT_NE(complete.output.find("is complete: there is nothing to resume"), std::string::npos)
+      << complete.output;
+  mark_killed(a);
+  mark_killed(b);
   fs::remove_all(b / "checkpoints");
   fs::copy(a / "checkpoints", b / "checkpoints");
   const auto r = run_macromd("resume " + b.string());

@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "macromd/app/checkpointing.hpp"
 #include "macromd/app/commands.hpp"
@@ -307,6 +309,14 @@ int resume_command(const ResumeOptions& options) {
   if (!std::filesystem::exists(resolved))
     throw InputError(fmt::format("'{}' is not a run directory of macromd: it has no {}",
                                  options.run_dir, "scenario.resolved.toml"));
+  {
+    std::ifstream in(dir / "manifest.json");
+    const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+    if (!manifest.is_discarded() && manifest.value("status", "") == "completed")
+      throw InputError(
+          fmt::format("the run in '{}' is complete: there is nothing to resume", options.run_dir),
+          {}, "run it again with macromd run --force to replace it");
+  }
   if (options.threads > 0) omp_set_num_threads(options.threads);
   // The run as it was resolved when it started: edits of the scenario file since change nothing.
   const Scenario scenario = load_scenario(resolved, {});
