@@ -11,6 +11,7 @@
 #include "macromd/app/keys_command.hpp"
 #include "macromd/app/stop_signals.hpp"
 #include "macromd/app/sweep_command.hpp"
+#include "macromd/app/thread_policy.hpp"
 #include "macromd/app/view/view_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
@@ -47,7 +48,9 @@ int run_demo(int cells, std::int64_t steps, std::int64_t interval) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Under mpirun or srun, MPI starts here; errors every rank finds alike are told by rank 0.
+  apply_thread_policy(argv);  // may execute macromd again, with OMP_WAIT_POLICY=PASSIVE
+  // Under mpirun or srun, MPI starts here (after that execution, which must precede it); errors
+  // every rank finds alike are told by rank 0.
   const MpiSession mpi(argc, argv);
   const bool speaks = Communicator::world().root();
   ignore_file_size_signal();  // a file-size limit becomes a write error naming the file
