@@ -214,6 +214,19 @@ MemoryEstimate estimate_memory(const Scenario& scenario) {
   for (const OutputSpec& spec : scenario.output.trajectories)
     out.items.push_back({fmt::format("{} trajectory frame buffer", spec.format),
                          out.particles * 200.0, spec.origin.table});
+  // While a checkpoint is written the state is held three times over: the columns' copies,
+  // the engine section and the encoded file (positions, half-step velocities, forces and the
+  // neighbour list's build positions, D doubles each; id, species, group).
+  // It grows with the particles: a refusal points at the biggest body, as for the particles.
+  const double state = out.particles * (4.0 * D * 8.0 + 16.0);
+  SourcePosition blame = scenario.output.origin.table;
+  double biggest = -1.0;
+  for (const MemoryItem& b : bodies)
+    if (b.bytes > biggest) {
+      biggest = b.bytes;
+      blame = b.where;
+    }
+  out.items.push_back({"checkpoint being written", 3.0 * state, blame});
   return out;
 }
 
