@@ -270,6 +270,63 @@ TEST_F(ResumeFixture, CheckpointsByWallTimeChangeNothing) {
   expect_same_outputs(ref, out, /*other_checkpoints=*/true);
 }
 
+// 3D: an fcc block pressed by a tool, with trajectories, a field and a probe.
+TEST_F(ResumeFixture, ThreeDimensionalBlockUnderATool) {
+  const Case c{"block3d", write_scenario(R"([simulation]
+name = "block3d"
+dimension = 3
+seed = 5
+
+[[stage]]
+steps = 300
+
+[box]
+hi = [10.0, 10.0, 12.0]
+boundary = ["reflecting", "reflecting", "reflecting"]
+
+[[species]]
+name = "a"
+
+[[body]]
+name = "block"
+species = "a"
+shape = { type = "box", lo = [1, 1, 0.5], hi = [9, 9, 6] }
+lattice = { type = "fcc", density = 0.8442 }
+temperature = 0.3
+
+[[body]]
+name = "tool"
+species = "a"
+role = "tool"
+velocity = [0, 0, -0.5]
+shape = { type = "box", lo = [3, 3, 7.5], hi = [7, 7, 9] }
+lattice = { type = "fcc", density = 0.8442 }
+
+[output]
+thermo = 10
+
+[[output.trajectory]]
+format = "extxyz"
+every = 50
+
+[[output.trajectory]]
+format = "vtu"
+every = 100
+
+[[output.field]]
+every = 10
+samples = 3
+cell_size = 2.0
+
+[[output.probe]]
+every = 5
+samples = 2
+points = [[5, 5, 3]]
+radius = 2.0
+)").string(), ""};
+  expect_resumes_from_every_checkpoint(c, reference(c), dir_.path(), 70);
+}
+
 // Starts `macromd run` in the background; its output goes to `log`.
 pid_t start(const std::vector<std::string>& arguments, const fs::path& log) {
   std::fflush(nullptr);
