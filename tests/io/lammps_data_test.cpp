@@ -257,6 +257,46 @@ constexpr const char* kValid =
   return with_lines({{number, text}});
 }
 
+// A small valid file in atom style molecular with two bonds.
+constexpr const char* kBonded =
+    "bonded base file\n"        // 1
+    "\n"                        // 2
+    "3 atoms\n"                 // 3
+    "2 bonds\n"                 // 4
+    "1 atom types\n"            // 5
+    "1 bond types\n"            // 6
+    "0 4 xlo xhi\n"             // 7
+    "0 4 ylo yhi\n"             // 8
+    "-0.5 0.5 zlo zhi\n"        // 9
+    "\n"                        // 10
+    "Masses\n"                  // 11
+    "\n"                        // 12
+    "1 1.0\n"                   // 13
+    "\n"                        // 14
+    "Bond Coeffs # harmonic\n"  // 15
+    "\n"                        // 16
+    "1 50 1.1\n"                // 17
+    "\n"                        // 18
+    "Atoms # molecular\n"       // 19
+    "\n"                        // 20
+    "1 7 1 0.5 0.5 0 0 0 0\n"   // 21
+    "2 7 1 1.5 0.5 0 1 0 0\n"   // 22
+    "3 8 1 2.5 0.5 0 0 -1 0\n"  // 23
+    "\n"                        // 24
+    "Bonds\n"                   // 25
+    "\n"                        // 26
+    "1 1 1 2\n"                 // 27
+    "2 1 2 3\n";                // 28
+
+[[nodiscard]] std::string bonded_text() { return kBonded; }
+
+[[nodiscard]] std::string bonded_with_line(int number, const std::string& text) {
+  std::stringstream in(bonded_text());
+  std::string out, line;
+  for (int n = 1; std::getline(in, line); ++n) out += (n == number ? text : line) + "\n";
+  return out;
+}
+
 TEST(LammpsData, ValidBaseOfMalformedCasesReads) {
   const TempDir dir;
   const std::string path = dir.file("valid.data");
@@ -265,6 +305,65 @@ TEST(LammpsData, ValidBaseOfMalformedCasesReads) {
   ASSERT_EQ(d.atoms.size(), 2u);
   EXPECT_EQ(d.masses, (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(d.velocities[1], (std::array<double, 3>{1.0, 1.0, 1.0}));
+}
+
+TEST(LammpsData, ReadsMolecularStyleWithBondsBondCoeffsAndImageFlags) {
+  const TempDir dir;
+  const std::string path = dir.file("bonded.data");
+  write_text(path, kBonded);
+  const LammpsData d = read_lammps_data(path);
+  EXPECT_EQ(d.atom_style, "molecular");
+  ASSERT_EQ(d.atoms.size(), 3u);
+  EXPECT_EQ(d.atoms[2].molecule, 8);
+  EXPECT_EQ(d.atoms[1].x, (std::array<double, 3>{1.5, 0.5, 0.0}));
+  EXPECT_EQ(d.atoms[1].image, (std::array<int, 3>{1, 0, 0}));
+  EXPECT_EQ(d.atoms[2].image, (std::array<int, 3>{0, -1, 0}));
+  EXPECT_EQ(d.n_bond_types, 1);
+  ASSERT_EQ(d.bonds.size(), 2u);
+  EXPECT_EQ(d.bonds[1].a, 2);
+  EXPECT_EQ(d.bonds[1].b, 3);
+  EXPECT_EQ(d.bonds[1].line, 28);
+  ASSERT_EQ(d.bond_coeffs.size(), 1u);
+  EXPECT_EQ(d.bond_coeffs[0].k_lammps, 50.0);
+  EXPECT_EQ(d.bond_coeffs[0].r0, 1.1);
+  // Without the style comment the columns tell it: 9 = molecular with image flags.
+  write_text(path, bonded_with_line(19, "Atoms"));
+  EXPECT_EQ(read_lammps_data(path).atom_style, "molecular");
+}
+
+TEST(LammpsData, FullStyleWithChargesAndBondsRoundTripsEveryBit) {
+  const TempDir dir;
+  LammpsData d = awkward_data();
+  d.atom_style = "full";
+  for (std::size_t i = 0; i < d.atoms.size(); ++i) {
+    d.atoms[i].molecule = static_cast<std::int64_t>(i % 5);
+    d.atoms[i].charge = 1.0 / (static_cast<double>(i) + 3.0);
+  }
+  d.n_bond_types = 2;
+  d.bond_coeffs = {{25.0, 1.0 / 3.0, 0}, {0.1, 1.1, 0}};
+  for (std::size_t i = 0; i + 1 < d.atoms.size(); i += 2)
+    d.bonds.push_back({static_cast<std::int64_t>(i / 2 + 1), 1 + static_cast<int>(i % 4 / 2),
+                       d.atoms[i].id, d.atoms[i + 1].id});
+  const std::string path = dir.file("full.data");
+  write_lammps_data(path, d);
+  const LammpsData r = read_lammps_data(path);
+  EXPECT_EQ(r.atom_style, "full");
+  ASSERT_EQ(r.atoms.size(), d.atoms.size());
+  for (std::size_t i = 0; i < d.atoms.size(); ++i) {
+    EXPECT_EQ(r.atoms[i].molecule, d.atoms[i].molecule);
+    EXPECT_EQ(bits(r.atoms[i].charge), bits(d.atoms[i].charge));
+    EXPECT_EQ(r.atoms[i].image, d.atoms[i].image);
+  }
+  ASSERT_EQ(r.bonds.size(), d.bonds.size());
+  for (std::size_t b = 0; b < d.bonds.size(); ++b) {
+    EXPECT_EQ(r.bonds[b].id, d.bonds[b].id);
+    EXPECT_EQ(r.bonds[b].type, d.bonds[b].type);
+    EXPECT_EQ(r.bonds[b].a, d.bonds[b].a);
+    EXPECT_EQ(r.bonds[b].b, d.bonds[b].b);
+  }
+  ASSERT_EQ(r.bond_coeffs.size(), 2u);
+  EXPECT_EQ(bits(r.bond_coeffs[0].r0), bits(1.0 / 3.0));
+  EXPECT_EQ(r.bond_coeffs[1].k_lammps, 0.1);
 }
 
 TEST(LammpsData, AcceptsWindowsLineEndings) {
@@ -368,8 +467,10 @@ INSTANTIATE_TEST_SUITE_P(
                       "expected a number for xhi, got 'one'"},
         MalformedCase{"TriclinicTilt", with_line(8, "0.1 0 0 xy xz yz"), 8, -1,
                       "triclinic boxes ('xy xz yz' tilt factors) are not supported"},
-        MalformedCase{"NonzeroBondCount", with_line(2, "1 bonds"), 2, 1,
-                      "'1 bonds' is not supported"},
+        MalformedCase{"BondCountWithoutBondsSection", with_line(2, "1 bonds"), 2, -1,
+                      "the header says 1 bonds but the file has no Bonds section"},
+        MalformedCase{"NonzeroAngleCount", with_line(2, "1 angles"), 2, 1,
+                      "'1 angles' is not supported: macromd reads atoms and bonds"},
         MalformedCase{"AtomTypeAboveCount", with_line(17, "2 3 0.4 0.5 0.6"), 17, 3,
                       "atom type 3 is outside 1..2"},
         MalformedCase{"AtomTypeZero", with_line(16, "1 0 0.1 0.2 0.3"), 16, 3,
@@ -417,12 +518,30 @@ INSTANTIATE_TEST_SUITE_P(
                       "unknown section or header line 'atoms 2'"},
         MalformedCase{"UnknownSection", with_line(19, "Velocitys"), 19, 1,
                       "unknown section 'Velocitys'"},
-        MalformedCase{"UnsupportedBondsSection", with_line(19, "Bonds"), 19, 1,
-                      "section 'Bonds' is not supported"},
+        MalformedCase{"BondsSectionWithoutBondCount", with_line(19, "Bonds"), 19, 1,
+                      "a Bonds section, but the header declares no bonds"},
+        MalformedCase{"UnsupportedAnglesSection", with_line(19, "Angles"), 19, 1,
+                      "section 'Angles' is not supported"},
         MalformedCase{"SecondAtomsSection", with_line(19, "Atoms"), 19, -1,
                       "second Atoms section (the first starts on line 14)"},
-        MalformedCase{"NonAtomicAtomsStyle", with_line(14, "Atoms # full"), 14, 9,
-                      "Atoms section style 'full' is not atomic"},
+        MalformedCase{"UnsupportedAtomsStyle", with_line(14, "Atoms # sphere"), 14, 9,
+                      "Atoms section style 'sphere' is not supported"},
+        MalformedCase{"FullStyleLineWithAtomicColumns", with_line(14, "Atoms # full"), 16, -1,
+                      "Atoms line has 5 columns, expected 7 (id molecule type charge x y z)"},
+        MalformedCase{"BondToMissingAtom", bonded_with_line(28, "2 1 2 9"), 28, 7,
+                      "bond 2 joins atom 9, which is not in the Atoms section"},
+        MalformedCase{"MoreBondsThanHeaderSays", bonded_with_line(28, "2 1 2 3\n3 1 1 3"), 29, -1,
+                      "the Bonds section has more than the 2 lines expected for 2 bonds"},
+        MalformedCase{"FewerBondsThanHeaderSays", bonded_with_line(4, "3 bonds"), 28, -1,
+                      "the file ends after 2 of the 3 data lines expected in the Bonds section"},
+        MalformedCase{"BondTypeOutsideHeader", bonded_with_line(27, "1 2 1 2"), 27, 3,
+                      "bond type 2 is outside 1..1"},
+        MalformedCase{"BondToItself", bonded_with_line(27, "1 1 2 2"), 27, 7,
+                      "bond 1 joins atom 2 to itself"},
+        MalformedCase{"BondCoeffsOfAnotherStyle", bonded_with_line(15, "Bond Coeffs # fene"), 15,
+                      15, "Bond Coeffs of bond style 'fene' are not supported"},
+        MalformedCase{"BondsInAtomicStyle", bonded_with_line(19, "Atoms # atomic"), 21, -1,
+                      "Atoms line has 9 columns, expected 5"},
         MalformedCase{"AtomCountWithoutAtomsSection",
                       std::string(kValid).substr(0, std::string(kValid).find("Atoms # atomic")), 3,
                       -1, "the header says 2 atoms but the file has no Atoms section"}),

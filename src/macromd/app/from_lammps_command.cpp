@@ -25,7 +25,13 @@ int from_lammps_command(const FromLammpsOptions& options) {
   namespace fs = std::filesystem;
   const fs::path out = options.out.empty() ? fs::path() : fs::absolute(options.out);
   const std::string dir = out.empty() ? fs::current_path().string() : out.parent_path().string();
-  const std::string text = translate_lammps_input(options.input, variables, dir);
+  const LammpsTranslation translation = translate_lammps_input(options.input, variables, dir);
+  const std::string& text = translation.scenario;
+  if (translation.data) {
+    const std::string data = (fs::path(dir) / translation.data_name).string();
+    write_lammps_data(data, *translation.data);
+    std::cerr << "wrote the atoms the script makes to " << data << '\n';
+  }
   const Scenario check = parse_scenario(text, out.empty() ? "<from-lammps>" : out.string(), dir);
   for (const std::string& warning : check.warnings) std::cerr << warning << '\n';
   if (out.empty()) {

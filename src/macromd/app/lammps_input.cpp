@@ -11,6 +11,7 @@
 #include <set>
 #include <vector>
 
+#include "macromd/app/lammps_lattice.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/scenario/toml_text.hpp"
@@ -178,10 +179,17 @@ int axis_of(const Command& c, std::size_t k, char letter) {
   c.fail(k, fmt::format("expected xlo/xhi/ylo/yhi/zlo/zhi, got '{}'", w));
 }
 
+// One pair_coeff: the (sub)style and its numbers (lj/cut, mie/cut: eps sigma [gR gA]; morse: D0
+// alpha r0; zero: none), with the cutoff it gives or the style's global one.
 struct PairCoeff {
-  double epsilon, sigma;
-  std::optional<double> cutoff;
+  std::string style;
+  std::vector<double> values;
+  double cutoff = 0.0;
 };
+
+// The pair styles translated, with the number of coefficients before the optional cutoff.
+const std::map<std::string, std::size_t> kPairStyles = {
+    {"lj/cut", 2}, {"mie/cut", 4}, {"morse", 3}, {"zero", 0}};
 
 struct Fix {
   Command command;
@@ -216,26 +224,65 @@ class Translator {
                  "p (periodic) or f (fixed; reflecting with fix wall/reflect)");
       }
     } else if (n == "atom_style") {
-      c.need(2, "atom_style atomic");
-      if (c.words[1].text != "atomic")
-        c.fail(1,
-               fmt::format("atom_style {} is not translated (bonds are not read yet)",
-                           c.words[1].text),
-               "atom_style atomic");
+      c.need(2, "atom_style atomic|bond|molecular|full");
+      atom_style_ = c.words[1].text;
+      if (atom_style_ != "atomic" && atom_style_ != "bond" && atom_style_ != "molecular" &&
+          atom_style_ != "full")
+        c.fail(1, fmt::format("atom_style {} is not translated", atom_style_),
+               "atomic, bond, molecular or full");
+    } else if (n == "lattice") {
+      c.need(3, "lattice STYLE DENSITY");
+      if (c.words.size() > 3)
+        c.fail(3, "lattice keywords (origin, orient, ...) are not translated");
+      const auto lattice = make_lammps_lattice(c.words[1].text, c.number(2), dimension_);
+      if (!lattice)
+        c.fail(1, fmt::format("lattice {} is not translated", c.words[1].text),
+               "sc, bcc, fcc (3D) or sq, sq2, hex (2D)");
+      if (c.number(2) <= 0.0) c.fail(2, "the lattice density must be positive");
+      lattice_ = *lattice;
+    } else if (n == "region") {
+      region(c);
+    } else if (n == "create_box") {
+      create_box(c);
+    } else if (n == "create_atoms") {
+      create_atoms(c);
+    } else if (n == "set") {
+      set(c);
+    } else if (n == "bond_style") {
+      c.need(2, "bond_style harmonic");
+      if (c.words[1].text != "harmonic" || c.words.size() > 2)
+        c.fail(1, fmt::format("bond_style {} is not translated", c.words[1].text),
+               "macromd's bonds are harmonic: bond_style harmonic");
+      bond_style_ = true;
+    } else if (n == "bond_coeff") {
+      c.need(4, "bond_coeff TYPE K R0");
+      const std::int64_t t = c.integer(1);
+      if (data_ && (t < 1 || t > data_->n_bond_types))
+        c.fail(1, fmt::format("bond type {} is outside 1..{}", t, data_ ? data_->n_bond_types : 0));
+      if (c.number(2) <= 0.0) c.fail(2, "K must be positive");
+      bond_coeffs_[static_cast<int>(t)] = {c.number(2), c.number(3), c.line};
+    } else if (n == "special_bonds") {
+      // macromd leaves bonded partners out of the pair loop and nothing else: lj 0 1 1.
+      const bool ok = c.words.size() == 5 && c.words[1].text == "lj" && c.number(2) == 0.0 &&
+                      c.number(3) == 1.0 && c.number(4) == 1.0;
+      if (!ok)
+        c.fail(1, "only 'special_bonds lj 0 1 1' is translated",
+               "macromd excludes the pair interaction of bonded partners (1-2) and of no others");
+      special_bonds_ = true;
     } else if (n == "read_data") {
       read_data(c);
     } else if (n == "mass") {
       need_data(c);
-      masses_[static_cast<int>(c.integer(1))] = c.number(2);
+      c.need(3, "mass TYPE MASS");
+      const bool every = c.words[1].text == "*";
+      const int t = every ? 0 : static_cast<int>(c.integer(1));
+      if (!every && (t < 1 || t > data_->n_types))
+        c.fail(1, fmt::format("type {} is outside 1..{}", t, data_->n_types));
+      for (int u = every ? 1 : t; u <= (every ? data_->n_types : t); ++u) masses_[u] = c.number(2);
     } else if (n == "group") {
       group(c);
     } else if (n == "pair_style") {
-      c.need(3, "pair_style lj/cut CUTOFF");
-      if (c.words[1].text != "lj/cut")
-        c.fail(1, fmt::format("pair_style {} is not translated: only lj/cut, until macromd's pair "
-                              "potential registry ([[pair]] potential = ...) is on this branch",
-                              c.words[1].text));
-      global_cutoff_ = c.number(2);
+      pair_style(c);
     } else if (n == "pair_coeff") {
       pair_coeff(c);
     } else if (n == "pair_modify") {
@@ -290,11 +337,181 @@ class Translator {
     }
   }
 
-  std::string scenario(const std::string& input) const;
+  [[nodiscard]] LammpsTranslation scenario(const std::string& input) const;
 
  private:
   void need_data(const Command& c) const {
-    if (!data_) c.fail(0, fmt::format("'{}' before read_data", c.name()));
+    if (!data_) c.fail(0, fmt::format("'{}' before read_data or create_box", c.name()));
+  }
+
+  // region ID block XLO XHI YLO YHI ZLO ZHI [units lattice|box]: bounds in lattice spacings by
+  // default (LAMMPS), INF and EDGE allowed.
+  void region(const Command& c) {
+    c.need(3, "region ID block XLO XHI YLO YHI ZLO ZHI [units box|lattice]");
+    if (c.words[2].text != "block")
+      c.fail(2, fmt::format("region style {} is not translated", c.words[2].text), "block");
+    c.need(9, "region ID block XLO XHI YLO YHI ZLO ZHI [units box|lattice]");
+    bool lattice_units = true;
+    for (std::size_t k = 9; k < c.words.size(); k += 2) {
+      if (c.words[k].text != "units" || k + 1 >= c.words.size())
+        c.fail(k, fmt::format("region keyword '{}' is not translated", c.words[k].text),
+               "units box|lattice");
+      lattice_units = c.words[k + 1].text == "lattice";
+      if (!lattice_units && c.words[k + 1].text != "box")
+        c.fail(k + 1, "units box or units lattice");
+    }
+    if (lattice_units && lattice_.style.empty())
+      c.fail(2, "a region in lattice units (LAMMPS's default) needs a lattice command first",
+             "add 'units box', or a lattice command before the region");
+    LammpsBlock block;
+    for (int d = 0; d < 3; ++d)
+      for (int side = 0; side < 2; ++side) {
+        const std::size_t k = 3 + 2 * static_cast<std::size_t>(d) + static_cast<std::size_t>(side);
+        const std::string& w = c.words[k].text;
+        double& bound = side == 0 ? block.lo[d] : block.hi[d];
+        if (w == "INF" || w == "-INF") {  // LAMMPS: unbounded on that side, whichever sign
+          bound = side == 0 ? -1e300 : 1e300;
+        } else if (w == "EDGE") {
+          if (!data_) c.fail(k, "EDGE needs a box (create_box or read_data) first");
+          bound = side == 0 ? data_->lo[d] : data_->hi[d];
+        } else {
+          bound =
+              c.number(k) * (lattice_units ? lattice_.spacing[static_cast<std::size_t>(d)] : 1.0);
+        }
+      }
+    regions_[c.words[1].text] = block;
+  }
+
+  const LammpsBlock& region_named(const Command& c, std::size_t k) const {
+    const auto it = regions_.find(c.words[k].text);
+    if (it == regions_.end()) c.fail(k, fmt::format("no region '{}'", c.words[k].text));
+    return it->second;
+  }
+
+  void create_box(const Command& c) {
+    c.need(3, "create_box N REGION [bond/types M extra/bond/per/atom K ...]");
+    if (data_) c.fail(0, "create_box after the box exists");
+    const LammpsBlock& block = region_named(c, 2);
+    LammpsData data;
+    data.title = "atoms made by macromd from-lammps from " + c.file;
+    data.n_types = static_cast<int>(c.integer(1));
+    if (data.n_types < 1) c.fail(1, "create_box needs at least one atom type");
+    for (int d = 0; d < 3; ++d) {
+      if (std::abs(block.lo[d]) >= 1e299 || std::abs(block.hi[d]) >= 1e299)
+        c.fail(2, "the box region must be finite");
+      data.lo[d] = block.lo[d];
+      data.hi[d] = block.hi[d];
+    }
+    for (std::size_t k = 3; k < c.words.size(); k += 2) {
+      const std::string& key = c.words[k].text;
+      if (key == "bond/types") {
+        data.n_bond_types = static_cast<int>(c.integer(k + 1));
+      } else if (key.rfind("extra/", 0) != 0) {
+        c.fail(k, fmt::format("create_box keyword '{}' is not translated", key),
+               "bond/types and extra/.../per/atom");
+      }
+    }
+    data.masses.assign(static_cast<std::size_t>(data.n_types), 0.0);
+    data.mass_lines.assign(static_cast<std::size_t>(data.n_types), 0);
+    data.atom_style = atom_style_ == "bond" ? "molecular" : atom_style_;
+    data_ = std::move(data);
+    created_ = true;
+    groups_["all"] = {};
+  }
+
+  void create_atoms(const Command& c) {
+    need_data(c);
+    c.need(3, "create_atoms TYPE box|region ID");
+    if (lattice_.style.empty()) c.fail(0, "create_atoms needs a lattice command first");
+    const int type = static_cast<int>(c.integer(1));
+    if (type < 1 || type > data_->n_types)
+      c.fail(1, fmt::format("type {} is outside 1..{}", type, data_->n_types));
+    const LammpsBlock* region = nullptr;
+    std::size_t next = 3;
+    if (c.words[2].text == "region") {
+      c.need(4, "create_atoms TYPE region ID");
+      region = &region_named(c, 3);
+      next = 4;
+    } else if (c.words[2].text != "box") {
+      c.fail(2, fmt::format("create_atoms style {} is not translated", c.words[2].text),
+             "box or region ID");
+    }
+    if (c.words.size() > next) c.fail(next, "create_atoms keywords are not translated");
+    std::int64_t id = 0;
+    for (const LammpsAtom& a : data_->atoms) id = std::max(id, a.id);
+    for (const auto& x : lammps_lattice_points(lattice_, data_->lo, data_->hi, periodic_, region)) {
+      LammpsAtom atom{};
+      atom.id = ++id;
+      atom.type = type;
+      atom.x = x;
+      data_->atoms.push_back(atom);
+      groups_["all"].insert(atom.id);
+    }
+    if (!data_->velocities.empty()) data_->velocities.resize(data_->atoms.size());
+    modified_ = true;
+  }
+
+  // set group|atom|type|region WHO type N: the atoms' type (what LAMMPS's set does at that line).
+  void set(const Command& c) {
+    need_data(c);
+    c.need(5, "set group|atom|type|region ID type N");
+    const std::string& style = c.words[1].text;
+    if (c.words[3].text != "type" || c.words.size() != 5)
+      c.fail(3, fmt::format("set {} is not translated", c.words[3].text),
+             c.words[3].text == "type/fraction" || c.words[3].text == "type/ratio"
+                 ? "it draws atoms with LAMMPS's random generator; give the types in a data file"
+                 : "only 'set ... type N'");
+    const int type = static_cast<int>(c.integer(4));
+    if (type < 1 || type > data_->n_types)
+      c.fail(4, fmt::format("type {} is outside 1..{}", type, data_->n_types));
+    std::set<std::int64_t> who;
+    if (style == "group") {
+      who = group_named(c, 2);
+    } else if (style == "region") {
+      const LammpsBlock& block = region_named(c, 2);
+      for (const LammpsAtom& a : data_->atoms)
+        if (block.contains(a.x)) who.insert(a.id);
+    } else if (style == "atom" || style == "type") {
+      const std::string& w = c.words[2].text;
+      const std::size_t colon = w.find(':');
+      std::int64_t lo = 0, hi = 0;
+      try {
+        lo = std::stoll(w.substr(0, colon));
+        hi = colon == std::string::npos ? lo : std::stoll(w.substr(colon + 1));
+      } catch (const std::exception&) {
+        c.fail(2, fmt::format("expected I or I:J, got '{}'", w));
+      }
+      for (const LammpsAtom& a : data_->atoms) {
+        const std::int64_t key = style == "type" ? a.type : a.id;
+        if (key >= lo && key <= hi) who.insert(a.id);
+      }
+    } else {
+      c.fail(1, fmt::format("set {} is not translated", style), "group, atom, type or region");
+    }
+    for (LammpsAtom& a : data_->atoms)
+      if (who.contains(a.id)) a.type = type;
+    modified_ = true;
+  }
+
+  // pair_style STYLE CUTOFF, or hybrid STYLE CUTOFF STYLE CUTOFF ...
+  void pair_style(const Command& c) {
+    c.need(2, "pair_style STYLE CUTOFF");
+    substyle_cutoffs_.clear();
+    hybrid_ = c.words[1].text == "hybrid";
+    if (c.words[1].text == "hybrid/overlay")
+      c.fail(1, "pair_style hybrid/overlay is not translated: macromd has one potential per pair",
+             "pair_style hybrid");
+    for (std::size_t k = hybrid_ ? 2 : 1; k < c.words.size(); k += 2) {
+      const std::string& style = c.words[k].text;
+      if (!kPairStyles.contains(style))
+        c.fail(k, fmt::format("pair_style {} is not translated", style),
+               "lj/cut, mie/cut, morse, zero, or hybrid of them");
+      c.need(k + 2, "pair_style STYLE CUTOFF");
+      substyle_cutoffs_[style] = c.number(k + 1);
+      global_cutoff_ = std::max(global_cutoff_, c.number(k + 1));
+      if (!hybrid_ && c.words.size() > 3) c.fail(3, "pair_style keywords are not translated");
+    }
+    if (substyle_cutoffs_.empty()) c.fail(1, "pair_style hybrid needs its substyles");
   }
 
   void read_data(const Command& c) {
@@ -333,13 +550,17 @@ class Translator {
           if (key >= lo && key <= hi) members.insert(a.id);
         }
       }
+    } else if (style == "region") {
+      const LammpsBlock& block = region_named(c, 3);
+      for (const LammpsAtom& a : data_->atoms)
+        if (block.contains(a.x)) members.insert(a.id);
     } else if (style == "subtract") {
       members = group_named(c, 3);
       for (std::size_t k = 4; k < c.words.size(); ++k)
         for (std::int64_t id : group_named(c, k)) members.erase(id);
     } else {
       c.fail(2, fmt::format("group style '{}' is not translated", style),
-             "type, id (I or I:J) or subtract");
+             "type, id (I or I:J), region or subtract");
     }
     groups_[c.words[1].text] = members;
   }
@@ -352,7 +573,8 @@ class Translator {
 
   void pair_coeff(const Command& c) {
     need_data(c);
-    c.need(5, "pair_coeff I J EPSILON SIGMA [CUTOFF]");
+    if (substyle_cutoffs_.empty()) c.fail(0, "pair_coeff before pair_style");
+    c.need(3, "pair_coeff I J ...");
     const auto types = [&](std::size_t k) {
       if (c.words[k].text == "*") return std::pair<int, int>{1, data_->n_types};
       const int t = static_cast<int>(c.integer(k));
@@ -362,9 +584,26 @@ class Translator {
     };
     const auto [i0, i1] = types(1);
     const auto [j0, j1] = types(2);
-    PairCoeff p{c.number(3), c.number(4), std::nullopt};
-    if (c.words.size() > 5) p.cutoff = c.number(5);
-    if (c.words.size() > 6) c.fail(6, "too many pair_coeff arguments");
+    std::size_t k = 3;
+    PairCoeff p;
+    if (hybrid_) {
+      c.need(4, "pair_coeff I J SUBSTYLE ...");
+      p.style = c.words[k].text;
+      if (!substyle_cutoffs_.contains(p.style))
+        c.fail(k, fmt::format("'{}' is not a substyle of the pair_style hybrid", p.style));
+      ++k;
+    } else {
+      p.style = substyle_cutoffs_.begin()->first;
+    }
+    const std::size_t n = kPairStyles.at(p.style);
+    c.need(k + n, fmt::format("pair_coeff I J {}{} coefficients", hybrid_ ? "SUBSTYLE " : "", n));
+    for (std::size_t i = 0; i < n; ++i) p.values.push_back(c.number(k + i));
+    p.cutoff = substyle_cutoffs_.at(p.style);
+    if (c.words.size() > k + n) {
+      if (p.style == "zero") c.fail(k + n, "pair_coeff of zero takes no coefficients");
+      p.cutoff = c.number(k + n);
+    }
+    if (c.words.size() > k + n + 1) c.fail(k + n + 1, "too many pair_coeff arguments");
     for (int i = i0; i <= i1; ++i)
       for (int j = j0; j <= j1; ++j) coeffs_[{std::min(i, j), std::max(i, j)}] = p;
   }
@@ -374,14 +613,9 @@ class Translator {
     need_data(c);
     (void)group_named(c, 2);
     const std::string& style = c.words[3].text;
-    static const std::set<std::string> known = {
-        "nve", "setforce", "move", "gravity", "viscous", "wall/reflect", "wall/lj93", "enforce2d"};
-    if (style == "langevin")
-      c.fail(3,
-             "fix langevin is not translated: LAMMPS's random numbers are its own, so no run "
-             "could agree with it step by step",
-             "use a [[stage]] thermostat = { type = \"langevin\", ... } for a statistically "
-             "equivalent run");
+    static const std::set<std::string> known = {"nve",       "setforce",  "move",
+                                                "gravity",   "viscous",   "wall/reflect",
+                                                "wall/lj93", "enforce2d", "langevin"};
     if (!known.contains(style))
       c.fail(3, fmt::format("fix {} is not translated by macromd from-lammps", style));
     fixes_.push_back({c, c.words[2].text});
@@ -393,16 +627,61 @@ class Translator {
       c.fail(2, "velocity create is not translated: LAMMPS's random generator is its own",
              "write the velocities to the data file (write_data) and read them with read_data");
     if (c.words[2].text != "set") c.fail(2, "only 'velocity GROUP set VX VY VZ' is translated");
-    bool box_units = false;
-    for (std::size_t k = 6; k + 1 < c.words.size(); k += 2)
-      if (c.words[k].text == "units") box_units = c.words[k + 1].text == "box";
-    if (!box_units)
-      c.fail(2, "velocity set with units lattice (LAMMPS's default) is not translated",
-             "add 'units box'");
+    need_data(c);
+    c.need(6, "velocity GROUP set VX VY VZ [sum no] [units box|lattice]");
+    const std::array<double, 3> scale = units_scale(c, 6);
+    bool sum = false;
+    for (std::size_t k = 6; k + 1 < c.words.size(); k += 2) {
+      if (c.words[k].text == "sum")
+        sum = c.words[k + 1].text == "yes";
+      else if (c.words[k].text != "units")
+        c.fail(k, fmt::format("velocity keyword '{}' is not translated", c.words[k].text));
+    }
+    // Applied to the atoms now, as LAMMPS does; a tool's velocity is its fix move's.
+    const std::set<std::int64_t>& members = group_named(c, 1);
+    if (data_->velocities.empty()) data_->velocities.assign(data_->atoms.size(), {0.0, 0.0, 0.0});
+    for (std::size_t i = 0; i < data_->atoms.size(); ++i) {
+      if (!members.contains(data_->atoms[i].id)) continue;
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t k = 3 + static_cast<std::size_t>(d);
+        if (c.words[k].text == "NULL") continue;
+        const double v = c.number(k) * scale[static_cast<std::size_t>(d)];
+        data_->velocities[i][d] = sum ? data_->velocities[i][d] + v : v;
+      }
+    }
+    modified_ = true;
     velocity_sets_.push_back({c, c.words[1].text});
   }
 
+  // The factors of `units lattice` (LAMMPS's default, the lattice spacings) or `units box` (1)
+  // named from word `from` on.
+  [[nodiscard]] std::array<double, 3> units_scale(const Command& c, std::size_t from) const {
+    bool lattice = true;
+    std::size_t at = 0;
+    for (std::size_t k = from; k + 1 < c.words.size(); ++k)
+      if (c.words[k].text == "units") {
+        lattice = c.words[k + 1].text == "lattice";
+        at = k + 1;
+        if (!lattice && c.words[k + 1].text != "box") c.fail(k + 1, "units box or units lattice");
+      }
+    if (!lattice) return {1.0, 1.0, 1.0};
+    if (lattice_.style.empty())
+      c.fail(
+          at ? at : 0,
+          fmt::format("{} in units lattice (LAMMPS's default) needs a lattice command", c.name()),
+          "add 'units box', or a lattice command before it");
+    return lattice_.spacing;
+  }
+
   std::string scenario_dir_;
+  std::string atom_style_ = "atomic";
+  LammpsLattice lattice_;  // style empty: no lattice command yet
+  std::map<std::string, LammpsBlock> regions_;
+  bool created_ = false, modified_ = false;  // atoms made or changed by the script
+  bool bond_style_ = false, special_bonds_ = false;
+  std::map<int, LammpsBondCoeff> bond_coeffs_;
+  std::map<std::string, double> substyle_cutoffs_;  // pair substyle -> global cutoff
+  bool hybrid_ = false;
   int dimension_ = 3;
   std::array<bool, 3> periodic_{true, true, true};
   fs::path data_path_;
@@ -440,15 +719,27 @@ struct Body {
   std::vector<double> velocity;
 };
 
-std::string Translator::scenario(const std::string& input) const {
+LammpsTranslation Translator::scenario(const std::string& input) const {
   const SourcePosition end{input, 0, 0};
-  if (!data_) throw InputError("the input has no read_data: nothing to translate", end);
+  if (!data_)
+    throw InputError("the input has no read_data or create_box: nothing to translate", end);
   if (stages_.empty()) throw InputError("the input has no run command", end);
-  if (global_cutoff_ == 0.0) throw InputError("the input has no pair_style lj/cut", end);
-  if (!shift_)
+  if (substyle_cutoffs_.empty()) throw InputError("the input has no pair_style", end);
+  const bool all_zero = std::all_of(coeffs_.begin(), coeffs_.end(),
+                                    [](const auto& kv) { return kv.second.style == "zero"; });
+  if (!shift_ && !all_zero)
     throw InputError("the input has no 'pair_modify shift yes'", end,
-                     "macromd's Lennard-Jones is shifted to zero at the cutoff; add it to the "
+                     "macromd's pair potentials are shifted to zero at the cutoff; add it to the "
                      "input, or the energies will differ by the shift");
+  if (!data_->bonds.empty()) {
+    if (!bond_style_)
+      throw InputError("the atoms have bonds but the input has no 'bond_style harmonic'", end);
+    if (!special_bonds_)
+      throw InputError(
+          "the atoms have bonds but the input has no 'special_bonds lj 0 1 1'", end,
+          "LAMMPS's default (lj 0 0 0) also leaves out 1-3 and 1-4 pairs, which macromd does "
+          "not: write special_bonds lj 0 1 1");
+  }
   const int dim = dimension_;
   std::vector<std::string> boundary(static_cast<std::size_t>(dim), "periodic");
   for (int d = 0; d < dim; ++d)
@@ -458,7 +749,8 @@ std::string Translator::scenario(const std::string& input) const {
   std::map<std::int64_t, std::string> owner;
   std::vector<Body> bodies;
   std::set<std::int64_t> integrated;
-  std::string walls;
+  std::string walls, langevin;
+  const Fix* langevin_fix = nullptr;
   std::vector<std::pair<const Fix*, std::string>>
       fields;  // gravity/drag: fix, text before the selection
   const auto claim = [&](const Fix& f, const std::string& role, std::vector<double> v) {
@@ -492,21 +784,17 @@ std::string Translator::scenario(const std::string& input) const {
                                     data_->atoms[i].id, f.group));
       claim(f, "fixed", {});
     } else if (style == "move") {
-      c.need(8, "fix ID GROUP move linear VX VY VZ units box");
+      c.need(8, "fix ID GROUP move linear VX VY VZ [units box|lattice]");
       if (c.words[4].text != "linear") c.fail(4, "only fix move linear is translated");
-      bool box_units = false;
-      for (std::size_t k = 8; k + 1 < c.words.size(); k += 2)
-        if (c.words[k].text == "units") box_units = c.words[k + 1].text == "box";
-      if (!box_units)
-        c.fail(3,
-               "fix move with units lattice (LAMMPS's default) needs a lattice, which a "
-               "read_data input does not define",
-               "add 'units box'");
+      for (std::size_t k = 8; k < c.words.size(); k += 2)
+        if (c.words[k].text != "units")
+          c.fail(k, fmt::format("fix move keyword '{}' is not translated", c.words[k].text));
+      const std::array<double, 3> scale = units_scale(c, 8);
       std::vector<double> v;
       for (int d = 0; d < dim; ++d) {
         if (c.words[5 + d].text == "NULL")
           c.fail(5 + d, "NULL velocity components are not translated");
-        v.push_back(c.number(5 + static_cast<std::size_t>(d)));
+        v.push_back(c.number(5 + static_cast<std::size_t>(d)) * scale[static_cast<std::size_t>(d)]);
       }
       claim(f, "tool", v);
     } else if (style == "gravity") {
@@ -553,15 +841,17 @@ std::string Translator::scenario(const std::string& input) const {
           toml_string(lo ? "lo" : "hi"), toml_float(c.number(6)), toml_float(c.number(7)),
           toml_float(c.number(8)));
     }
+    if (style == "langevin") {
+      c.need(8, "fix ID GROUP langevin TSTART TSTOP DAMP SEED");
+      if (c.number(4) != c.number(5))
+        c.fail(5, "fix langevin with TSTART != TSTOP is not translated");
+      if (c.words.size() > 8) c.fail(8, "fix langevin keywords are not translated");
+      langevin =
+          fmt::format("thermostat = {{ type = \"langevin\", temperature = {}, damping = {} }}\n",
+                      toml_float(c.number(4)), toml_float(c.number(6)));
+      langevin_fix = &f;
+    }
     // enforce2d: a 2D scenario has no z.
-  }
-  for (const Fix& v : velocity_sets_) {
-    const auto tool = std::find_if(bodies.begin(), bodies.end(), [&](const Body& b) {
-      return b.role == "tool" && b.name == v.group;
-    });
-    if (tool == bodies.end())
-      v.command.fail(1, "velocity set is translated only for a group moved by fix move",
-                     "give free atoms their velocities in the data file");
   }
   std::set<std::string> nve_groups;
   for (const Fix& f : fixes_)
@@ -578,14 +868,32 @@ std::string Translator::scenario(const std::string& input) const {
   if (!held.ids.empty()) bodies.push_back(held);
   if (!free.ids.empty()) bodies.insert(bodies.begin(), free);
 
+  // A thermostat acts on every free body: the langevin group must hold every free atom.
+  if (langevin_fix && langevin_fix->group != "all") {
+    const std::set<std::int64_t>& members = groups_.at(langevin_fix->group);
+    for (std::int64_t id : free.ids)
+      if (!members.contains(id))
+        langevin_fix->command.fail(2, fmt::format("fix langevin on group '{}', which leaves out "
+                                                  "free atom {}: macromd's thermostat acts on "
+                                                  "every free body",
+                                                  langevin_fix->group, id));
+  }
   std::string out = fmt::format(
-      "# Translated by `macromd from-lammps` from {}.\n# Atoms are numbered in body order; the "
-      "data file's ids select them (import.ids).\n\n[simulation]\nname = {}\ndimension = {}\n"
-      "timestep = {}\nskin = {}\ncutoff = {}\n",
-      input, toml_string(fs::path(input).stem().string()), dim, toml_float(timestep_),
-      toml_float(skin_), toml_float(global_cutoff_));
+      "# Translated by `macromd from-lammps` from {}.\n# Particles keep the atom ids of the data "
+      "file (import.keep_ids), which select them (import.ids).\n",
+      input);
+  if (langevin_fix)
+    out += fmt::format(
+        "# {}:{}: fix langevin is a stage thermostat here: statistically equivalent only "
+        "(LAMMPS's random numbers are its own).\n",
+        langevin_fix->command.file, langevin_fix->command.line);
+  out += fmt::format(
+      "\n[simulation]\nname = {}\ndimension = {}\ntimestep = {}\nskin = {}\ncutoff = {}\n",
+      toml_string(fs::path(input).stem().string()), dim, toml_float(timestep_), toml_float(skin_),
+      toml_float(global_cutoff_));
   for (std::size_t s = 0; s < stages_.size(); ++s)
-    out += fmt::format("\n[[stage]]\nname = \"run{}\"\nsteps = {}\n", s + 1, stages_[s]);
+    out +=
+        fmt::format("\n[[stage]]\nname = \"run{}\"\nsteps = {}\n{}", s + 1, stages_[s], langevin);
   out += fmt::format("\n[box]\nfrom = {}\nboundary = {}\n", toml_string(bodies.front().name),
                      toml_strings(boundary));
   for (int t = 1; t <= data_->n_types; ++t) {
@@ -596,9 +904,11 @@ std::string Translator::scenario(const std::string& input) const {
     const auto self = coeffs_.find({t, t});
     if (self == coeffs_.end())
       throw InputError(fmt::format("atom type {} has no pair_coeff {} {}", t, t, t), end);
+    // A species' epsilon and sigma are its own LJ or Mie pair's; 1 for other potentials.
+    const bool lj_like = self->second.style == "lj/cut" || self->second.style == "mie/cut";
     out += fmt::format("\n[[species]]\nname = \"type{}\"\nmass = {}\nepsilon = {}\nsigma = {}\n", t,
-                       toml_float(m->second), toml_float(self->second.epsilon),
-                       toml_float(self->second.sigma));
+                       toml_float(m->second), toml_float(lj_like ? self->second.values[0] : 1.0),
+                       toml_float(lj_like ? self->second.values[1] : 1.0));
   }
   for (int i = 1; i <= data_->n_types; ++i)
     for (int j = i; j <= data_->n_types; ++j) {
@@ -608,23 +918,69 @@ std::string Translator::scenario(const std::string& input) const {
                                      "give it explicitly)",
                                      i, j),
                          end);
-      out += fmt::format(
-          "\n[[pair]]\nspecies = [\"type{}\", \"type{}\"]\nepsilon = {}\nsigma = {}\ncutoff = {}\n",
-          i, j, toml_float(p->second.epsilon), toml_float(p->second.sigma),
-          toml_float(p->second.cutoff.value_or(global_cutoff_)));
+      const PairCoeff& c = p->second;
+      out += fmt::format("\n[[pair]]\nspecies = [\"type{}\", \"type{}\"]\n", i, j);
+      if (c.style == "lj/cut") {
+        out += fmt::format("epsilon = {}\nsigma = {}\ncutoff = {}\n", toml_float(c.values[0]),
+                           toml_float(c.values[1]), toml_float(c.cutoff));
+      } else if (c.style == "mie/cut") {
+        out += fmt::format(
+            "potential = \"mie\"\nepsilon = {}\nsigma = {}\nn = {}\nm = {}\ncutoff = {}\n",
+            toml_float(c.values[0]), toml_float(c.values[1]), toml_float(c.values[2]),
+            toml_float(c.values[3]), toml_float(c.cutoff));
+      } else if (c.style == "morse") {
+        out += fmt::format("potential = \"morse\"\nd0 = {}\nalpha = {}\nr0 = {}\ncutoff = {}\n",
+                           toml_float(c.values[0]), toml_float(c.values[1]),
+                           toml_float(c.values[2]), toml_float(c.cutoff));
+      } else {
+        out += "potential = \"none\"\n";
+      }
     }
-  const fs::path data = fs::relative(data_path_, fs::absolute(scenario_dir_));
+  // Atoms the script made or changed (create_atoms, set, velocity set) go to a data file of
+  // their own, written next to the scenario; otherwise the bodies import the script's file.
+  LammpsTranslation result;
+  fs::path data_file = data_path_;
+  if (created_ || modified_) {
+    result.data = *data_;
+    for (int t = 1; t <= data_->n_types; ++t)
+      if (masses_.contains(t)) result.data->masses[static_cast<std::size_t>(t - 1)] = masses_.at(t);
+    result.data_name = fs::path(input).stem().string() + ".from-lammps.data";
+    data_file = fs::absolute(scenario_dir_) / result.data_name;
+  }
+  const fs::path data = fs::relative(data_file, fs::absolute(scenario_dir_));
   std::string species_map;
   for (int t = 1; t <= data_->n_types; ++t)
     species_map += fmt::format("{}\"{}\" = \"type{}\"", t > 1 ? ", " : "", t, t);
+  // Bond types: bond_coeff of the script, else the file's Bond Coeffs (k = 2 K).
+  std::string bond_types;
+  if (!data_->bonds.empty()) {
+    for (int t = 1; t <= data_->n_bond_types; ++t) {
+      std::optional<std::pair<double, double>> kr;
+      if (const auto it = bond_coeffs_.find(t); it != bond_coeffs_.end())
+        kr = {it->second.k_lammps, it->second.r0};
+      else if (!data_->bond_coeffs.empty() &&
+               data_->bond_coeffs[static_cast<std::size_t>(t - 1)].line != 0)
+        kr = {data_->bond_coeffs[static_cast<std::size_t>(t - 1)].k_lammps,
+              data_->bond_coeffs[static_cast<std::size_t>(t - 1)].r0};
+      if (!kr)
+        throw InputError(fmt::format("bond type {} has no bond_coeff (nor Bond Coeffs in the data "
+                                     "file)",
+                                     t),
+                         end);
+      bond_types +=
+          fmt::format("{}\"{}\" = {{ stiffness = {}, rest_length = {} }}", t > 1 ? ", " : "", t,
+                      toml_float(2.0 * kr->first), toml_float(kr->second));
+    }
+    bond_types = fmt::format(", bond_types = {{ {} }}", bond_types);
+  }
   for (const Body& b : bodies) {
     out +=
         fmt::format("\n[[body]]\nname = {}\nrole = {}\n", toml_string(b.name), toml_string(b.role));
     if (b.role == "tool") out += fmt::format("velocity = {}\n", toml_floats(b.velocity));
     out += fmt::format(
         "import = {{ format = \"lammps-data\", file = {}, species_map = {{ {} }}, ids = {}, "
-        "masses = \"species\" }}\n",
-        toml_string(data.string()), species_map, id_ranges(b.ids));
+        "masses = \"species\", keep_ids = true{} }}\n",
+        toml_string(data.string()), species_map, id_ranges(b.ids), bond_types);
   }
   // A field on a group acts on the free bodies that make up the group (LAMMPS's fixes on moved
   // or unintegrated atoms change nothing there, and macromd's fields act on free bodies only).
@@ -661,14 +1017,15 @@ std::string Translator::scenario(const std::string& input) const {
   for (const std::string& file : final_dumps_)
     out += fmt::format("\n[[output.trajectory]]\nformat = \"lammps-dump\"\nevery = {}\nfile = {}\n",
                        std::max<std::int64_t>(total, 1), toml_string(file));
-  return out;
+  result.scenario = std::move(out);
+  return result;
 }
 
 }  // namespace
 
-std::string translate_lammps_input(const std::string& input_path,
-                                   const std::map<std::string, std::string>& variables,
-                                   const std::string& scenario_dir) {
+LammpsTranslation translate_lammps_input(const std::string& input_path,
+                                         const std::map<std::string, std::string>& variables,
+                                         const std::string& scenario_dir) {
   Reader reader(variables);
   Translator translator(scenario_dir);
   reader.read(input_path, SourcePosition{input_path, 0, 0},

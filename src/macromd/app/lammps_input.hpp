@@ -13,15 +13,27 @@
 // Each body takes its atoms from the data file by id (`import.ids`), every type T is species
 // "typeT", and thermo follows LAMMPS's conventions (`thermo_com = "kept"`).
 #include <map>
+#include <optional>
 #include <string>
 
+#include "macromd/io/lammps_data.hpp"
+
 namespace macromd {
+
+// A translated input: the scenario, and the data file it imports when the script made or changed
+// its atoms (create_atoms, set, velocity set), to be written as `data_name` in the scenario's
+// folder before the scenario is read.
+struct LammpsTranslation {
+  std::string scenario;
+  std::optional<LammpsData> data;
+  std::string data_name;
+};
 
 // The scenario TOML for the LAMMPS input at `input_path`, with `variables` (from -var) set
 // first. `scenario_dir` is the folder the scenario will be written to: the data file's path is
 // written relative to it. Throws InputError at the input's file:line:column for a command outside
 // the subset or a malformed one.
-[[nodiscard]] std::string translate_lammps_input(
+[[nodiscard]] LammpsTranslation translate_lammps_input(
     const std::string& input_path, const std::map<std::string, std::string>& variables,
     const std::string& scenario_dir);
 

@@ -20,9 +20,15 @@ void wrap_periodic_axes(System<D>& system) {
     if (!system.box.periodic(d)) continue;
     const double lo = system.box.lo[d], length = system.box.length(d);
     double* x = p.x[d].data();
+    int* image = p.image[d].data();
     const std::size_t n = p.n_local();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) x[i] = wrap_periodic(x[i], lo, length);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = wrap_periodic(x[i], lo, length);
+      // The shift is a whole number of box lengths (up to round-off): count it as images.
+      if (w != x[i]) image[i] += static_cast<int>(std::lround((x[i] - w) / length));
+      x[i] = w;
+    }
   }
 }
 

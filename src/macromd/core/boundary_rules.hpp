@@ -10,7 +10,8 @@ namespace macromd {
 // Maps a coordinate into [lo, lo + length) by whole box lengths.
 [[nodiscard]] double wrap_periodic(double x, double lo, double length);
 
-// Wraps the owned particles into [lo, hi) along every periodic axis.
+// Wraps the owned particles into [lo, hi) along every periodic axis, counting the box lengths
+// each was moved by in Particles::image (LAMMPS image flags).
 template <int D>
 void wrap_periodic_axes(System<D>& system);
 

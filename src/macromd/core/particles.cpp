@@ -33,6 +33,7 @@ void Particles<D>::add(const Vec<D>& r, const Vec<D>& u, int species_index, std:
   for (int d = 0; d < D; ++d) {
     x[d].push_back(r[d]);
     v[d].push_back(u[d]);
+    image[d].push_back(0);
   }
   species.push_back(species_index);
   id.push_back(global_id);
@@ -84,6 +85,7 @@ void Particles<D>::permute(std::span<const std::uint32_t> order) {
   for (int d = 0; d < D; ++d) {
     permute_column(x[d], order);
     permute_column(v[d], order);
+    permute_column(image[d], order);
   }
   permute_column(species, order);
   permute_column(id, order);
@@ -97,6 +99,7 @@ void Particles<D>::remove_flagged(std::span<const char> remove) {
   for (int d = 0; d < D; ++d) {
     compact_column(x[d], remove);
     compact_column(v[d], remove);
+    compact_column(image[d], remove);
   }
   compact_column(species, remove);
   compact_column(id, remove);

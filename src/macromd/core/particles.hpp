@@ -40,6 +40,9 @@ class Particles {
   std::vector<int> group;        // index into the model's group table
   std::vector<double> pe;        // potential energy per owned particle (on tally steps)
   std::array<std::vector<double>, kSymComponents<D>> virial;  // per owned particle, energy units
+  // Periodic images crossed, per owned particle: the unwrapped position is x + image * length
+  // (LAMMPS's image flags). Counted by the wrap (core/boundary_rules.hpp); 0 for a new particle.
+  std::array<std::vector<int>, D> image;
 
   [[nodiscard]] std::size_t size() const { return id.size(); }
   [[nodiscard]] std::size_t n_local() const { return n_local_; }

@@ -80,7 +80,18 @@ struct Line {
 }
 
 // Header keywords and the number of values that precede them ("0 3.36 xlo xhi").
-enum class HeaderKind { kAtoms, kAtomTypes, kBoxX, kBoxY, kBoxZ, kTilt, kMustBeZero };
+enum class HeaderKind {
+  kAtoms,
+  kAtomTypes,
+  kBonds,
+  kBondTypes,
+  kBoxX,
+  kBoxY,
+  kBoxZ,
+  kTilt,
+  kMustBeZero,
+  kIgnored
+};
 
 struct HeaderKeyword {
   std::string_view words;
@@ -88,8 +99,9 @@ struct HeaderKeyword {
   HeaderKind kind;
 };
 
-// Everything LAMMPS accepts in an atomic-style header; the topology and body counts are accepted
-// only as 0 because this reader keeps no bonds or extended particles.
+// Everything LAMMPS accepts in a header; the higher topology and body counts are accepted only as
+// 0 because this reader keeps bonds but no angles or extended particles. The "extra ... per atom"
+// lines only size LAMMPS's arrays.
 constexpr auto kHeaderKeywords = std::to_array<HeaderKeyword>({
     {"atoms", 1, HeaderKind::kAtoms},
     {"atom types", 1, HeaderKind::kAtomTypes},
@@ -97,19 +109,19 @@ constexpr auto kHeaderKeywords = std::to_array<HeaderKeyword>({
     {"ylo yhi", 2, HeaderKind::kBoxY},
     {"zlo zhi", 2, HeaderKind::kBoxZ},
     {"xy xz yz", 3, HeaderKind::kTilt},
-    {"bonds", 1, HeaderKind::kMustBeZero},
+    {"bonds", 1, HeaderKind::kBonds},
     {"angles", 1, HeaderKind::kMustBeZero},
     {"dihedrals", 1, HeaderKind::kMustBeZero},
     {"impropers", 1, HeaderKind::kMustBeZero},
-    {"bond types", 1, HeaderKind::kMustBeZero},
+    {"bond types", 1, HeaderKind::kBondTypes},
     {"angle types", 1, HeaderKind::kMustBeZero},
     {"dihedral types", 1, HeaderKind::kMustBeZero},
     {"improper types", 1, HeaderKind::kMustBeZero},
-    {"extra bond per atom", 1, HeaderKind::kMustBeZero},
-    {"extra angle per atom", 1, HeaderKind::kMustBeZero},
-    {"extra dihedral per atom", 1, HeaderKind::kMustBeZero},
-    {"extra improper per atom", 1, HeaderKind::kMustBeZero},
-    {"extra special per atom", 1, HeaderKind::kMustBeZero},
+    {"extra bond per atom", 1, HeaderKind::kIgnored},
+    {"extra angle per atom", 1, HeaderKind::kIgnored},
+    {"extra dihedral per atom", 1, HeaderKind::kIgnored},
+    {"extra improper per atom", 1, HeaderKind::kIgnored},
+    {"extra special per atom", 1, HeaderKind::kIgnored},
     {"ellipsoids", 1, HeaderKind::kMustBeZero},
     {"lines", 1, HeaderKind::kMustBeZero},
     {"triangles", 1, HeaderKind::kMustBeZero},
@@ -141,15 +153,15 @@ constexpr auto kHeaderKeywords = std::to_array<HeaderKeyword>({
   return nullptr;
 }
 
-constexpr std::array<std::string_view, 5> kHandledSections = {"Masses", "Atoms", "Velocities",
-                                                              "Pair Coeffs", "PairIJ Coeffs"};
+constexpr std::array<std::string_view, 7> kHandledSections = {
+    "Masses", "Atoms", "Velocities", "Pair Coeffs", "PairIJ Coeffs", "Bonds", "Bond Coeffs"};
 
 // Sections LAMMPS knows that need a non-atomic style or topology, so the message can say
 // "not supported" rather than "unknown".
 // clang-format off
 constexpr auto kOtherLammpsSections = std::to_array<std::string_view>({
-    "Bonds", "Angles", "Dihedrals", "Impropers", "Ellipsoids", "Lines", "Triangles", "Bodies",
-    "Bond Coeffs", "Angle Coeffs", "Dihedral Coeffs", "Improper Coeffs", "BondBond Coeffs",
+    "Angles", "Dihedrals", "Impropers", "Ellipsoids", "Lines", "Triangles", "Bodies",
+    "Angle Coeffs", "Dihedral Coeffs", "Improper Coeffs", "BondBond Coeffs",
     "BondAngle Coeffs", "MiddleBondTorsion Coeffs", "EndBondTorsion Coeffs", "AngleTorsion Coeffs",
     "AngleAngleTorsion Coeffs", "BondBond13 Coeffs", "AngleAngle Coeffs", "Type Labels"});
 // clang-format on
@@ -157,6 +169,24 @@ constexpr auto kOtherLammpsSections = std::to_array<std::string_view>({
 template <std::size_t N>
 [[nodiscard]] bool contains(const std::array<std::string_view, N>& list, std::string_view name) {
   return std::find(list.begin(), list.end(), name) != list.end();
+}
+
+// The Atoms layouts read: id [molecule] type [charge] x y z, then optionally ix iy iz.
+struct AtomStyle {
+  std::string_view name;
+  bool molecule;
+  bool charge;
+  [[nodiscard]] std::size_t columns() const { return 5 + (molecule ? 1 : 0) + (charge ? 1 : 0); }
+};
+constexpr auto kAtomStyles = std::to_array<AtomStyle>({{"atomic", false, false},
+                                                       {"bond", true, false},
+                                                       {"molecular", true, false},
+                                                       {"full", true, true}});
+
+[[nodiscard]] const AtomStyle* atom_style_named(std::string_view name) {
+  for (const AtomStyle& s : kAtomStyles)
+    if (s.name == name) return &s;
+  return nullptr;
 }
 
 struct PendingVelocity {
@@ -240,7 +270,7 @@ class DataFileParser {
           fail(line->number, line->tokens[0].column,
                fmt::format("unknown section or header line '{}'", name),
                "header lines put their values first, e.g. '32 atoms'; the sections are Masses, "
-               "Atoms, Velocities, Pair Coeffs and PairIJ Coeffs");
+               "Atoms, Velocities, Bonds, Bond Coeffs, Pair Coeffs and PairIJ Coeffs");
         fail(line->number, line->tokens[0].column,
              fmt::format("unknown header line '{}'", line->joined()),
              "LAMMPS header lines are a count or bounds followed by a keyword, e.g. '32 atoms'");
@@ -299,16 +329,29 @@ class DataFileParser {
         fail(line.number, line.tokens[3].column,
              "triclinic boxes ('xy xz yz' tilt factors) are not supported",
              "macromd boxes are orthogonal; remove the tilt line only if all three factors are 0");
+      case HeaderKind::kBonds:
+        n_bonds_ = parse_count(line, kw.words);
+        break;
+      case HeaderKind::kBondTypes: {
+        const std::int64_t n = parse_count(line, kw.words);
+        if (n > std::numeric_limits<int>::max())
+          fail(line.number, line.tokens[0].column, fmt::format("{} bond types is too many", n));
+        data_.n_bond_types = static_cast<int>(n);
+        break;
+      }
       case HeaderKind::kMustBeZero: {
         const std::int64_t n = parse_count(line, kw.words);
         if (n != 0)
           fail(line.number, line.tokens[0].column,
-               fmt::format("'{} {}' is not supported: only atomic-style files without topology "
-                           "or extended particles can be read",
+               fmt::format("'{} {}' is not supported: macromd reads atoms and bonds, not angles, "
+                           "dihedrals, impropers or extended particles",
                            n, kw.words),
                fmt::format("the count of '{}' must be 0", kw.words));
         break;
       }
+      case HeaderKind::kIgnored:
+        (void)parse_count(line, kw.words);
+        break;
     }
   }
 
@@ -384,9 +427,9 @@ class DataFileParser {
       if (contains(kOtherLammpsSections, name))
         fail(
             keyword.number, keyword.tokens[0].column,
-            fmt::format("section '{}' is not supported: only atomic-style data can be read", name));
+            fmt::format("section '{}' is not supported: macromd reads atoms and bonds only", name));
       fail(keyword.number, keyword.tokens[0].column, fmt::format("unknown section '{}'", name),
-           "expected Masses, Atoms, Velocities, Pair Coeffs or PairIJ Coeffs");
+           "expected Masses, Atoms, Velocities, Bonds, Bond Coeffs, Pair Coeffs or PairIJ Coeffs");
     }
     const auto seen = section_lines_.find(name);
     if (seen != section_lines_.end())
@@ -397,7 +440,17 @@ class DataFileParser {
     const auto n_types = static_cast<std::int64_t>(data_.n_types);
     std::int64_t count = 0;
     std::string what;
-    if (name == "Masses" || name == "Pair Coeffs") {
+    if (name == "Bonds" || name == "Bond Coeffs") {
+      const bool coeffs = name == "Bond Coeffs";
+      count = coeffs ? data_.n_bond_types : n_bonds_;
+      what = coeffs ? fmt::format("{} bond types", count) : fmt::format("{} bonds", count);
+      if (count == 0)
+        fail(keyword.number, keyword.tokens[0].column,
+             fmt::format("a {} section, but the header declares no {}", name,
+                         coeffs ? "bond types" : "bonds"),
+             coeffs ? "add 'N bond types' to the header" : "add 'N bonds' to the header");
+      if (coeffs) check_bond_style(keyword);
+    } else if (name == "Masses" || name == "Pair Coeffs") {
       count = n_types;
       what = fmt::format("{} atom types", n_types);
     } else if (name == "PairIJ Coeffs") {
@@ -416,18 +469,35 @@ class DataFileParser {
       read_atoms(lines);
     } else if (name == "Velocities") {
       read_velocities(lines);
+    } else if (name == "Bonds") {
+      read_bonds(lines);
+    } else if (name == "Bond Coeffs") {
+      read_bond_coeffs(lines);
     }
     // Pair coefficients belong to the force field, which macromd sets up itself.
     return after_section(name, count, what);
   }
 
-  void check_atom_style(const Line& keyword) const {
+  // The style the comment names ("Atoms # full"); none: inferred from the first line's columns.
+  void check_atom_style(const Line& keyword) {
     const Line style = split_line(keyword.comment, keyword.number);
-    if (style.blank() || style.tokens[0].text == "atomic") return;
+    if (style.blank()) return;
+    style_ = atom_style_named(style.tokens[0].text);
+    if (style_) return;
     const auto column = static_cast<int>(style.tokens[0].text.data() - keyword.comment_line.data());
     fail(keyword.number, column + 1,
-         fmt::format("Atoms section style '{}' is not atomic", style.tokens[0].text),
-         "only 'Atoms # atomic' (id type x y z [ix iy iz]) can be read");
+         fmt::format("Atoms section style '{}' is not supported", style.tokens[0].text),
+         "the styles read are atomic (id type x y z), bond and molecular (id molecule type x y "
+         "z) and full (id molecule type charge x y z), each with optional ix iy iz");
+  }
+
+  void check_bond_style(const Line& keyword) const {
+    const Line style = split_line(keyword.comment, keyword.number);
+    if (style.blank() || style.tokens[0].text == "harmonic") return;
+    const auto column = static_cast<int>(style.tokens[0].text.data() - keyword.comment_line.data());
+    fail(keyword.number, column + 1,
+         fmt::format("Bond Coeffs of bond style '{}' are not supported", style.tokens[0].text),
+         "macromd's bonds are harmonic: 'Bond Coeffs # harmonic' (type K r0)");
   }
 
   [[nodiscard]] int parse_type(const Line& line, const Token& t) const {
@@ -464,20 +534,46 @@ class DataFileParser {
     }
   }
 
+  // Without a "# style" comment, the first line's columns tell the style (5, 6 or 7 before the
+  // image flags); 6 is read as molecular, whose columns are bond's.
+  [[nodiscard]] const AtomStyle& style_of(const Line& first) const {
+    if (style_) return *style_;
+    const std::size_t n = first.tokens.size();
+    for (const AtomStyle& s : kAtomStyles)
+      if (n == s.columns() || n == s.columns() + 3) return s.name == "bond" ? kAtomStyles[2] : s;
+    fail(first.number, 0, fmt::format("Atoms line has {} columns, which is no style read here", n),
+         "atomic: id type x y z; molecular: id molecule type x y z; full: id molecule type "
+         "charge x y z; each with optional ix iy iz; or name the style: 'Atoms # full'");
+  }
+
   void read_atoms(const std::vector<Line>& lines) {
     data_.atoms.reserve(lines.size());
     index_.reserve(lines.size());
+    if (lines.empty()) return;
+    const AtomStyle& style = style_of(lines.front());
+    data_.atom_style = std::string(style.name);
+    const std::size_t n = style.columns();
+    const std::string layout = fmt::format(
+        "{} (id {}type {}x y z) or {} (with ix iy iz) for {} style", n,
+        style.molecule ? "molecule " : "", style.charge ? "charge " : "", n + 3, style.name);
     for (const Line& line : lines) {
-      check_columns(line, "Atoms", 5, 8,
-                    "5 (id type x y z) or 8 (id type x y z ix iy iz) for atomic style");
+      check_columns(line, "Atoms", n, n + 3, layout);
       LammpsAtom atom{};
       atom.line = line.number;
-      atom.id = parse_id(line, line.tokens[0]);
-      atom.type = parse_type(line, line.tokens[1]);
-      for (int d = 0; d < 3; ++d) atom.x[d] = parse_double(line, line.tokens[2 + d], kAxis[d]);
-      if (line.tokens.size() == 8)
+      std::size_t k = 0;
+      atom.id = parse_id(line, line.tokens[k++]);
+      if (style.molecule) {
+        atom.molecule = parse_int<std::int64_t>(line, line.tokens[k++], "molecule id");
+        if (atom.molecule < 0)
+          fail(line.number, line.tokens[k - 1].column,
+               fmt::format("molecule id {} must not be negative", atom.molecule));
+      }
+      atom.type = parse_type(line, line.tokens[k++]);
+      if (style.charge) atom.charge = parse_double(line, line.tokens[k++], "charge");
+      for (int d = 0; d < 3; ++d) atom.x[d] = parse_double(line, line.tokens[k++], kAxis[d]);
+      if (line.tokens.size() == n + 3)
         for (int d = 0; d < 3; ++d)
-          atom.image[d] = parse_int<int>(line, line.tokens[5 + d], kImageFlag[d]);
+          atom.image[d] = parse_int<int>(line, line.tokens[k++], kImageFlag[d]);
       const auto [it, inserted] =
           index_.try_emplace(atom.id, AtomRef{data_.atoms.size(), line.number});
       if (!inserted)
@@ -502,10 +598,81 @@ class DataFileParser {
     }
   }
 
+  void read_bonds(const std::vector<Line>& lines) {
+    data_.bonds.reserve(lines.size());
+    std::unordered_map<std::int64_t, int> seen;
+    for (const Line& line : lines) {
+      check_columns(line, "Bonds", 4, 4, "4 (id type atom1 atom2)");
+      LammpsBond bond{};
+      bond.line = line.number;
+      bond.id = parse_int<std::int64_t>(line, line.tokens[0], "bond id");
+      if (bond.id < 1)
+        fail(line.number, line.tokens[0].column,
+             fmt::format("bond id {} must be positive", bond.id));
+      const auto [it, fresh] = seen.try_emplace(bond.id, line.number);
+      if (!fresh)
+        fail(line.number, line.tokens[0].column,
+             fmt::format("bond id {} appears twice in the Bonds section (first on line {})",
+                         bond.id, it->second));
+      bond.type = parse_bond_type(line, line.tokens[1]);
+      bond.a = parse_id(line, line.tokens[2]);
+      bond.b = parse_id(line, line.tokens[3]);
+      if (bond.a == bond.b)
+        fail(line.number, line.tokens[3].column,
+             fmt::format("bond {} joins atom {} to itself", bond.id, bond.a));
+      data_.bonds.push_back(bond);
+    }
+  }
+
+  [[nodiscard]] int parse_bond_type(const Line& line, const Token& t) const {
+    const auto type = parse_int<std::int64_t>(line, t, "bond type");
+    if (type < 1 || type > data_.n_bond_types)
+      fail(line.number, t.column,
+           fmt::format("bond type {} is outside 1..{} (the header's bond types)", type,
+                       data_.n_bond_types));
+    return static_cast<int>(type);
+  }
+
+  void read_bond_coeffs(const std::vector<Line>& lines) {
+    data_.bond_coeffs.assign(static_cast<std::size_t>(data_.n_bond_types), LammpsBondCoeff{});
+    for (const Line& line : lines) {
+      check_columns(line, "Bond Coeffs", 3, 3, "3 (type K r0) for bond style harmonic");
+      const int type = parse_bond_type(line, line.tokens[0]);
+      LammpsBondCoeff& c = data_.bond_coeffs[static_cast<std::size_t>(type - 1)];
+      if (c.line != 0)
+        fail(line.number, line.tokens[0].column,
+             fmt::format("Bond Coeffs give bond type {} twice (first on line {})", type, c.line));
+      c.k_lammps = parse_double(line, line.tokens[1], "K");
+      c.r0 = parse_double(line, line.tokens[2], "r0");
+      if (!(c.k_lammps > 0.0))
+        fail(line.number, line.tokens[1].column,
+             fmt::format("K of bond type {} must be positive, got {}", type, c.k_lammps));
+      if (c.r0 < 0.0)
+        fail(line.number, line.tokens[2].column,
+             fmt::format("r0 of bond type {} must not be negative, got {}", type, c.r0));
+      c.line = line.number;
+    }
+  }
+
   void finish() {
     if (n_atoms_ > 0 && !section_lines_.contains("Atoms"))
       fail(header_lines_.at("atoms"), 0,
            fmt::format("the header says {} atoms but the file has no Atoms section", n_atoms_));
+    if (n_bonds_ > 0 && !section_lines_.contains("Bonds"))
+      fail(header_lines_.at("bonds"), 0,
+           fmt::format("the header says {} bonds but the file has no Bonds section", n_bonds_));
+    if (!data_.bonds.empty() && data_.atom_style == "atomic")
+      fail(section_lines_.at("Bonds"), 1,
+           "the file has bonds, but its Atoms are in atomic style, which has none",
+           "bonded atoms are written in style bond, molecular or full (id molecule type ...)");
+    for (const LammpsBond& bond : data_.bonds)
+      for (const std::int64_t atom : {bond.a, bond.b})
+        if (!index_.contains(atom)) {
+          const Line line = split_line(text_[static_cast<std::size_t>(bond.line - 1)], bond.line);
+          fail(bond.line, line.tokens[atom == bond.a ? 2 : 3].column,
+               fmt::format("bond {} joins atom {}, which is not in the Atoms section", bond.id,
+                           atom));
+        }
     if (velocities_.empty()) return;
     data_.velocities.assign(data_.atoms.size(), {0.0, 0.0, 0.0});
     std::vector<int> given(data_.atoms.size(), 0);
@@ -534,6 +701,8 @@ class DataFileParser {
   std::size_t next_ = 0;  // index into text_ of the next unread line
   LammpsData data_;
   std::int64_t n_atoms_ = 0;
+  std::int64_t n_bonds_ = 0;
+  const AtomStyle* style_ = nullptr;  // named by the Atoms comment; null: inferred
   std::unordered_map<std::string_view, int> header_lines_;  // keyword -> line number
   std::unordered_map<std::string, int> section_lines_;      // section name -> keyword line
   std::unordered_map<std::int64_t, AtomRef> index_;         // atom id -> position in atoms
@@ -577,6 +746,18 @@ void write_lammps_data(const std::string& path, const LammpsData& data) {
     if (a.type < 1 || a.type > data.n_types)
       throw std::invalid_argument(
           fmt::format("atom {} has type {} outside 1..{}", a.id, a.type, data.n_types));
+  const AtomStyle* style = atom_style_named(data.atom_style);
+  if (!style) throw std::invalid_argument("LammpsData has atom style " + data.atom_style);
+  if (!data.bonds.empty() && !style->molecule)
+    throw std::invalid_argument("LammpsData has bonds in atom style " + data.atom_style);
+  for (const LammpsBond& b : data.bonds)
+    if (b.type < 1 || b.type > data.n_bond_types)
+      throw std::invalid_argument(
+          fmt::format("bond {} has type {} outside 1..{}", b.id, b.type, data.n_bond_types));
+  if (!data.bond_coeffs.empty() &&
+      data.bond_coeffs.size() != static_cast<std::size_t>(data.n_bond_types))
+    throw std::invalid_argument(fmt::format("LammpsData has {} bond coefficients for {} bond types",
+                                            data.bond_coeffs.size(), data.n_bond_types));
 
   // A title spanning lines would turn its second line into a header line.
   std::string title = data.title;
@@ -587,7 +768,10 @@ void write_lammps_data(const std::string& path, const LammpsData& data) {
   // full disk throws again from its destructor, which ends the program.
   fmt::memory_buffer text;
   const auto out = std::back_inserter(text);
-  fmt::format_to(out, "{}\n\n{} atoms\n{} atom types\n\n", title, data.atoms.size(), data.n_types);
+  fmt::format_to(out, "{}\n\n{} atoms\n{} atom types\n", title, data.atoms.size(), data.n_types);
+  if (style->molecule)
+    fmt::format_to(out, "{} bonds\n{} bond types\n", data.bonds.size(), data.n_bond_types);
+  fmt::format_to(out, "\n");
   for (int d = 0; d < 3; ++d)
     fmt::format_to(out, "{:.17g} {:.17g} {}lo {}hi\n", data.lo[d], data.hi[d], kAxis[d], kAxis[d]);
   if (std::any_of(data.masses.begin(), data.masses.end(), [](double m) { return m > 0.0; })) {
@@ -595,16 +779,32 @@ void write_lammps_data(const std::string& path, const LammpsData& data) {
     for (std::size_t t = 0; t < data.masses.size(); ++t)
       if (data.masses[t] > 0.0) fmt::format_to(out, "{} {:.17g}\n", t + 1, data.masses[t]);
   }
-  fmt::format_to(out, "\nAtoms # atomic\n\n");
-  for (const LammpsAtom& a : data.atoms)
-    fmt::format_to(out, "{} {} {:.17g} {:.17g} {:.17g} {} {} {}\n", a.id, a.type, a.x[0], a.x[1],
-                   a.x[2], a.image[0], a.image[1], a.image[2]);
+  if (!data.bond_coeffs.empty()) {
+    fmt::format_to(out, "\nBond Coeffs # harmonic\n\n");
+    for (std::size_t t = 0; t < data.bond_coeffs.size(); ++t)
+      fmt::format_to(out, "{} {:.17g} {:.17g}\n", t + 1, data.bond_coeffs[t].k_lammps,
+                     data.bond_coeffs[t].r0);
+  }
+  fmt::format_to(out, "\nAtoms # {}\n\n", style->name);
+  for (const LammpsAtom& a : data.atoms) {
+    fmt::format_to(out, "{} ", a.id);
+    if (style->molecule) fmt::format_to(out, "{} ", a.molecule);
+    fmt::format_to(out, "{} ", a.type);
+    if (style->charge) fmt::format_to(out, "{:.17g} ", a.charge);
+    fmt::format_to(out, "{:.17g} {:.17g} {:.17g} {} {} {}\n", a.x[0], a.x[1], a.x[2], a.image[0],
+                   a.image[1], a.image[2]);
+  }
   if (!data.velocities.empty()) {
     fmt::format_to(out, "\nVelocities\n\n");
     for (std::size_t i = 0; i < data.atoms.size(); ++i) {
       const auto& v = data.velocities[i];
       fmt::format_to(out, "{} {:.17g} {:.17g} {:.17g}\n", data.atoms[i].id, v[0], v[1], v[2]);
     }
+  }
+  if (!data.bonds.empty()) {
+    fmt::format_to(out, "\nBonds\n\n");
+    for (const LammpsBond& b : data.bonds)
+      fmt::format_to(out, "{} {} {} {}\n", b.id, b.type, b.a, b.b);
   }
   try {
     write_file_atomically(path, fmt::to_string(text));

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <system_error>
 
+#include "macromd/core/boundary_rules.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/force/potentials.hpp"
 #include "macromd/io/atomic_file.hpp"
@@ -15,6 +18,43 @@ namespace macromd {
 namespace {
 
 constexpr char kAxis[] = {'x', 'y', 'z'};
+
+// The image flags of the frame's atoms (in id order, as gather_frame lists them), and the
+// unbroken bonds as harmonic bonds: one bond type per distinct (k, r0), in order of first
+// appearance, with Bond Coeffs K = k / 2 (LAMMPS's E = K (r - r0)^2). Bonded frames are written
+// in atom style bond.
+template <int D>
+void add_images_and_bonds(const System<D>& system, LammpsData& data) {
+  const auto& p = system.particles;
+  std::vector<std::size_t> order(p.n_local());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  // Wrapped into the box along periodic axes, as LAMMPS's write_data does: between neighbour
+  // list rebuilds a particle may be a little outside, and its file would then read back wrapped,
+  // with one image more.
+  for (std::size_t k = 0; k < data.atoms.size() && k < order.size(); ++k)
+    for (int d = 0; d < D; ++d) {
+      int image = p.image[d][order[k]];
+      double& x = data.atoms[k].x[d];
+      if (system.box.periodic(d)) {
+        const double w = wrap_periodic(x, system.box.lo[d], system.box.length(d));
+        if (w != x) image += static_cast<int>(std::lround((x - w) / system.box.length(d)));
+        x = w;
+      }
+      data.atoms[k].image[d] = image;
+    }
+  std::map<std::pair<double, double>, int> types;
+  for (const Bond& b : system.bonds) {
+    if (b.broken) continue;
+    const auto [it, fresh] =
+        types.try_emplace({b.stiffness, b.rest_length}, static_cast<int>(types.size()) + 1);
+    if (fresh) data.bond_coeffs.push_back({0.5 * b.stiffness, b.rest_length, 0});
+    data.bonds.push_back({static_cast<std::int64_t>(data.bonds.size()) + 1, it->second, b.a, b.b});
+  }
+  data.n_bond_types = static_cast<int>(data.bond_coeffs.size());
+  if (!data.bonds.empty()) data.atom_style = "bond";
+}
 
 }  // namespace
 
@@ -62,13 +102,18 @@ std::string lammps_settings(const PairTable& pairs, const Box<D>& box) {
   out +=
       "# Pair style of the data files in this folder, written by macromd: LJ 12/6 truncated at\n";
   out += "# each pair's cutoff and shifted to zero there. Before read_data:\n";
-  out += fmt::format("#   units lj\n#   dimension {}\n#   boundary{}\n#   atom_style atomic\n", D,
-                     boundary);
+  out += fmt::format(
+      "#   units lj\n#   dimension {}\n#   boundary{}\n#   atom_style atomic (bond, when the "
+      "files have Bonds)\n",
+      D, boundary);
   out += "# then: read_data frame_<step>.data (or final.data), include in.settings.\n";
   if (!walls.empty())
     out += fmt::format("# Reflecting faces are: fix walls all wall/reflect{}\n", walls);
   if (D == 2) out += "# 2D: fix flat all enforce2d\n";
-  out += "# Not exported: bonds (springs), gravity, drag, tool and fixed-group motion.\n";
+  out += "# Bonds (springs) are in the data files with their Bond Coeffs (bond_style harmonic,\n";
+  out += "# K = k/2): with bonds, also 'bond_style harmonic' and 'special_bonds lj 0 1 1'\n";
+  out += "# (bonded partners do not also interact by LJ). Not exported: bond damping and break\n";
+  out += "# strain, gravity, drag, tool and fixed-group motion.\n";
   std::vector<std::string> styles;  // LAMMPS styles of the pairs, in order of appearance
   for (int a = 0; a < pairs.size(); ++a)
     for (int b = a; b < pairs.size(); ++b) {
@@ -127,8 +172,9 @@ void LammpsDataTrajectory<D>::observe(const System<D>& system, const StepInfo<D>
     settings_written_ = true;
   }
   const std::string name = final_only_ ? "final.data" : lammps_data_frame_name(system.step);
-  write_lammps_data((folder / name).string(),
-                    to_lammps_data(gather_frame(system, info, quantities_)));
+  LammpsData data = to_lammps_data(gather_frame(system, info, quantities_));
+  add_images_and_bonds(system, data);
+  write_lammps_data((folder / name).string(), data);
 }
 
 template LammpsData to_lammps_data(const TrajectoryFrame<2>&);

@@ -2,9 +2,11 @@
 // Frames exported as LAMMPS data files, so that a user can continue a run in LAMMPS: format
 // `lammps-data` of [[output.trajectory]]. Into one folder (default `lammps/`):
 //
-//   frame_000120.data   one atomic-style data file per frame (at least six digits of the step):
-//                       box, Masses, `Atoms # atomic` (id type x y z 0 0 0), and Velocities
-//                       when the `velocity` column is asked for (the whole-step v(n))
+//   frame_000120.data   one data file per frame (at least six digits of the step): box, Masses,
+//                       `Atoms # atomic` (id type x y z ix iy iz, the image flags the wrap
+//                       counted), Velocities when the `velocity` column is asked for (the
+//                       whole-step v(n)); with unbroken bonds, `Atoms # bond` (molecule 0),
+//                       Bond Coeffs (one type per distinct k, r0; K = k/2) and Bonds
 //   final.data          instead of the frame files with `final = true`: one file rewritten at
 //                       every frame, so it holds the last frame written (the run's last step
 //                       when the run completes)
@@ -18,9 +20,10 @@
 // Type = species index + 1; particles sorted by id; 2D systems have z in [-0.5, 0.5] and z = 0.
 // Numbers are written with 17 significant digits (io/lammps_data.hpp), so read_data gets every
 // bit back. Every file is written to `name.tmp` and renamed.
-// What LAMMPS does not get from these files: bonds (springs), gravity, drag, the motion of tools
-// and fixed groups, and the LJ exclusion of bonded pairs; reflecting faces are listed in
-// in.settings as the `fix wall/reflect` that reproduces them.
+// What LAMMPS does not get from these files: bond damping and break strains, gravity, drag, the
+// motion of tools and fixed groups (in.settings says to add special_bonds lj 0 1 1 for the LJ
+// exclusion of bonded pairs); reflecting faces are listed in in.settings as the
+// `fix wall/reflect` that reproduces them.
 #include <cstdint>
 #include <string>
 #include <vector>

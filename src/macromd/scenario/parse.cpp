@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -610,8 +611,37 @@ class Validator {
     spec.masses = r.choice("masses", kImportMasses, "masses").value_or(spec.masses);
     if (spec.format != "lammps-data" && r.has("masses"))
       r.fail_key("masses", "only a LAMMPS data file has masses");
+    for (const char* key : {"bond_types", "keep_ids", "unwrap"})
+      if (spec.format != "lammps-data" && r.has(key))
+        r.fail_key(key, "only a LAMMPS data file has atom ids, image flags and bonds");
+    spec.keep_ids = r.boolean("keep_ids").value_or(spec.keep_ids);
+    spec.unwrap = r.boolean("unwrap").value_or(spec.unwrap);
+    if (r.has("bond_types")) read_bond_types(r.sub("bond_types"), spec);
     spec.origin = r.origin();
     return spec;
+  }
+
+  // import.bond_types = { "1" = { stiffness = 100.0, rest_length = 1.0 } }: keys are bond types.
+  void read_bond_types(const TableReader& r, ImportSpec& spec) const {
+    static const Names kKeys = {"stiffness", "rest_length", "damping", "break_strain",
+                                "exclude_lj"};
+    for (const std::string& label : r.keys()) {
+      int type = 0;
+      const auto [ptr, ec] = std::from_chars(label.data(), label.data() + label.size(), type);
+      if (ec != std::errc() || ptr != label.data() + label.size() || type < 1)
+        r.fail_key(label, fmt::format("'{}' is not a bond type (a positive integer)", label),
+                   "e.g. bond_types = { \"1\" = { stiffness = 100.0, rest_length = 1.0 } }");
+      const TableReader t = r.sub(label);
+      t.allow_only(kKeys);
+      BondTypeSpec b;
+      if (t.has("stiffness")) b.stiffness = positive(t, "stiffness", 1.0);
+      if (t.has("rest_length")) b.rest_length = non_negative(t, "rest_length", 0.0);
+      b.damping = non_negative(t, "damping", b.damping);
+      if (t.has("break_strain")) b.break_strain = non_negative(t, "break_strain", 0.0);
+      b.exclude_lj = t.boolean("exclude_lj").value_or(b.exclude_lj);
+      b.origin = t.origin();
+      spec.bond_types[type] = b;
+    }
   }
 
   // import.types = [1, 3] and import.ids = [7, [10, 20]] (single ids and inclusive ranges).

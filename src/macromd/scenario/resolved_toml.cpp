@@ -72,6 +72,26 @@ std::string import_text(const ImportSpec& spec) {
   }
   if (spec.format == "lammps-data")
     selection += fmt::format(", masses = {}", toml_string(spec.masses));
+  // Written only when set, so that the resolved text of older scenarios stays as it was.
+  if (spec.keep_ids) selection += ", keep_ids = true";
+  if (spec.unwrap) selection += ", unwrap = true";
+  if (!spec.bond_types.empty()) {
+    selection += ", bond_types = {";
+    for (const auto& [type, b] : spec.bond_types) {
+      std::string values;
+      const auto add = [&values](std::string text) {
+        values += (values.empty() ? "" : ", ") + text;
+      };
+      if (b.stiffness) add(fmt::format("stiffness = {}", toml_float(*b.stiffness)));
+      if (b.rest_length) add(fmt::format("rest_length = {}", toml_float(*b.rest_length)));
+      add(fmt::format("damping = {}", toml_float(b.damping)));
+      if (b.break_strain) add(fmt::format("break_strain = {}", toml_float(*b.break_strain)));
+      add(fmt::format("exclude_lj = {}", b.exclude_lj));
+      selection += fmt::format("{} \"{}\" = {{ {} }}",
+                               type == spec.bond_types.begin()->first ? "" : ",", type, values);
+    }
+    selection += " }";
+  }
   return fmt::format("{{ format = {}, file = {}, species_map = {{{}}}, velocities = {}{} }}",
                      toml_string(spec.format), toml_string(spec.resolved_file), map,
                      spec.velocities, selection);

@@ -87,6 +87,17 @@ struct PairSection {
   }
 };
 
+// One bond type of an imported file's Bonds (import.bond_types); unset values come from the
+// file's Bond Coeffs.
+struct BondTypeSpec {
+  std::optional<double> stiffness;    // k, epsilon / sigma^2 (E = 1/2 k (r - r0)^2)
+  std::optional<double> rest_length;  // r0, sigma
+  double damping = 0.0;               // c, m / tau
+  std::optional<double> break_strain;
+  bool exclude_lj = true;  // LAMMPS special_bonds lj 0 1 1
+  Origin origin;
+};
+
 // An initial configuration read from a file instead of filling a shape.
 struct ImportSpec {
   std::string format;         // lammps-data, extxyz
@@ -103,6 +114,13 @@ struct ImportSpec {
   // "species": particles weigh their species' mass (the file's Masses only warn when they
   // differ); "file": the file's mass of each type becomes its species' mass.
   std::string masses = "species";
+  // LAMMPS data only: springs of the file's Bonds, per bond type ("1", "2", ...); a type left out
+  // takes k = 2 K and r0 from the file's Bond Coeffs (LAMMPS's E = K (r - r0)^2).
+  std::map<int, BondTypeSpec> bond_types;
+  // Keep the file's atom ids as particle ids (else 1, 2, ... in body order).
+  bool keep_ids = false;
+  // Start from the unwrapped positions x + image * box length (image flags then 0).
+  bool unwrap = false;
   Origin origin;
 };
 

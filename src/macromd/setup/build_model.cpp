@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <unordered_map>
 
 #include "macromd/core/error.hpp"
 #include "macromd/force/bond_force.hpp"
@@ -24,6 +25,7 @@
 #include "macromd/scene/perturb.hpp"
 #include "macromd/scene/shape.hpp"
 #include "macromd/scene/velocities.hpp"
+#include "macromd/setup/imported_bonds.hpp"
 
 namespace macromd {
 namespace {
@@ -89,13 +91,26 @@ Group<D> make_group(const BodySection& body) {
   return g;
 }
 
-// A particle to add: position, velocity and species, before ids are given.
+// A particle to add: position, velocity and species, before ids are given; for an atom of a
+// LAMMPS data file also its id there and its image flags.
 template <int D>
 struct Seed {
   Vec<D> r;
   Vec<D> v;
   int species;
+  std::int64_t file_id = 0;
+  std::array<int, D> image{};
 };
+
+// Each LAMMPS data file read once, however many bodies import it.
+using DataFiles = std::map<std::string, LammpsData>;
+
+const LammpsData& data_file(DataFiles& files, const ImportSpec& import) {
+  auto it = files.find(import.resolved_file);
+  if (it == files.end())
+    it = files.emplace(import.resolved_file, read_lammps_data(import.resolved_file)).first;
+  return it->second;
+}
 
 int species_for_label(const PairTable& pairs, const ImportSpec& import, const std::string& label,
                       int fallback_index) {
@@ -115,9 +130,8 @@ using TakenAtoms = std::map<std::pair<std::string, std::int64_t>, std::string>;
 
 template <int D>
 std::vector<Seed<D>> import_lammps(const PairTable& pairs, const BodySection& body,
-                                   TakenAtoms* taken) {
+                                   const LammpsData& data, TakenAtoms* taken) {
   const ImportSpec& import = *body.import;
-  const LammpsData data = read_lammps_data(import.resolved_file);
   std::vector<Seed<D>> out;
   out.reserve(data.atoms.size());
   for (std::size_t k = 0; k < data.atoms.size(); ++k) {
@@ -133,7 +147,15 @@ std::vector<Seed<D>> import_lammps(const PairTable& pairs, const BodySection& bo
             "bodies that share a file select disjoint atoms with import.ids or import.types");
     }
     Seed<D> s{};
-    for (int d = 0; d < D; ++d) s.r[d] = atom.x[d];
+    s.file_id = atom.id;
+    for (int d = 0; d < D; ++d) {
+      s.r[d] = atom.x[d];
+      s.image[d] = atom.image[d];
+      if (import.unwrap) {  // LAMMPS's unwrapped x + ix * Lx, Lx of the file's box
+        s.r[d] = atom.x[d] + atom.image[d] * (data.hi[d] - data.lo[d]);
+        s.image[d] = 0;
+      }
+    }
     if (D == 2 && atom.x[2] != 0.0)
       throw InputError(fmt::format("{}: atom {} has z = {}, but the scenario is 2D", import.file,
                                    atom.id, atom.x[2]),
@@ -268,6 +290,33 @@ std::vector<Bond> make_bonds(const Scenario& scenario, const BodySection& body,
           where, "use a smaller factor, or a larger skin");
   }
   return bonds;
+}
+
+// An imported bond that crosses a periodic face reaches its partner through the ghost layer
+// (cutoff + skin wide, force/bond_force.hpp), so it must be shorter than that layer.
+template <int D>
+void check_imported_bonds(const Scenario& scenario, const System<D>& system,
+                          const std::vector<Bond>& bonds) {
+  const auto& p = system.particles;
+  std::unordered_map<std::int64_t, std::size_t> index;
+  for (std::size_t i = 0; i < p.n_local(); ++i) index.emplace(p.id[i], i);
+  const double layer = system.pairs.max_cutoff() + scenario.simulation.skin;
+  for (const Bond& b : bonds) {
+    const std::size_t i = index.at(b.a), j = index.at(b.b);
+    Vec<D> r = p.position(i) - p.position(j);
+    const double direct = norm(r);
+    for (int d = 0; d < D; ++d)
+      if (system.box.periodic(d))
+        r[d] -= system.box.length(d) * std::round(r[d] / system.box.length(d));
+    const double nearest = norm(r);
+    if (nearest < direct && nearest >= layer)
+      throw InputError(
+          fmt::format("the bond between particles {} and {} crosses a periodic face and is "
+                      "{:.4g} long, not shorter than the ghost layer (largest cutoff + skin = "
+                      "{:.4g})",
+                      b.a, b.b, nearest, layer),
+          scenario.simulation.origin.of("skin"), "use a larger skin or a longer cutoff");
+  }
 }
 
 Selection make_selection(const SelectionSpec& spec, const Scenario& scenario,
@@ -418,7 +467,17 @@ Model<D> build_model(const Scenario& scenario) {
   for (const BodySection& body : scenario.bodies)
     if (body.import) ++imports_of_file[body.import->resolved_file];
   TakenAtoms taken;
+  DataFiles files;
+  // With import.keep_ids, particles keep their file ids and the others are numbered after the
+  // largest of them; ids_taken finds a file id that two bodies would both keep.
   std::int64_t next_id = 1;
+  for (const BodySection& body : scenario.bodies)
+    if (body.import && body.import->keep_ids)
+      for (const LammpsAtom& a : data_file(files, *body.import).atoms)
+        if (import_selects(*body.import, a)) next_id = std::max(next_id, a.id + 1);
+  std::map<std::int64_t, std::string> ids_taken;
+  // Per data file: file atom id -> its particle id and body, for the file's Bonds.
+  std::map<std::string, std::unordered_map<std::int64_t, ImportedAtom>> imported;
   BodyRanges ranges;
   for (std::size_t b = 0; b < scenario.bodies.size(); ++b) {
     const BodySection& body = scenario.bodies[b];
@@ -427,7 +486,8 @@ Model<D> build_model(const Scenario& scenario) {
     if (body.import) {
       const bool shared = imports_of_file[body.import->resolved_file] > 1;
       seeds = body.import->format == "lammps-data"
-                  ? import_lammps<D>(system.pairs, body, shared ? &taken : nullptr)
+                  ? import_lammps<D>(system.pairs, body, data_file(files, *body.import),
+                                     shared ? &taken : nullptr)
                   : import_extxyz<D>(system.pairs, *body.import);
     } else {
       shapes[b] = make_shape<D>(*body.shape);
@@ -461,8 +521,25 @@ Model<D> build_model(const Scenario& scenario) {
                        body.origin.table);
 
     const std::size_t first = system.particles.n_local();
-    for (const Seed<D>& s : kept)
-      system.particles.add(s.r, s.v, s.species, next_id++, static_cast<int>(b));
+    const bool keep_ids = body.import && body.import->keep_ids;
+    const bool lammps = body.import && body.import->format == "lammps-data";
+    for (const Seed<D>& s : kept) {
+      const std::int64_t id = keep_ids ? s.file_id : next_id++;
+      if (keep_ids) {
+        const auto [it, fresh] = ids_taken.try_emplace(id, body.name);
+        if (!fresh)
+          throw InputError(fmt::format("body '{}' keeps atom id {} of {}, which body '{}' keeps "
+                                       "too",
+                                       body.name, id, body.import->file, it->second),
+                           body.import->origin.of("keep_ids"),
+                           "bodies that keep ids must import disjoint ids; set keep_ids = false "
+                           "on one of them");
+      }
+      system.particles.add(s.r, s.v, s.species, id, static_cast<int>(b));
+      for (int d = 0; d < D; ++d) system.particles.image[d].back() = s.image[d];
+      if (lammps)
+        imported[body.import->resolved_file][s.file_id] = ImportedAtom{id, static_cast<int>(b)};
+    }
     const std::size_t last = system.particles.n_local();
     ranges[body.name] = {first, last};
     const auto in_body = [first, last](std::size_t i) { return i >= first && i < last; };
@@ -486,6 +563,14 @@ Model<D> build_model(const Scenario& scenario) {
     }
     model.bodies.push_back({body.name, body.role, kept.size(), n_bonds});
   }
+  // The Bonds of imported data files, once every body has its particles (a bond may join two).
+  std::vector<std::size_t> file_bonds(scenario.bodies.size(), 0);
+  for (const auto& [file, atoms] : imported) {
+    std::vector<Bond> bonds = imported_bonds(scenario, files.at(file), atoms, file_bonds);
+    check_imported_bonds(scenario, system, bonds);
+    system.bonds.insert(system.bonds.end(), bonds.begin(), bonds.end());
+  }
+  for (std::size_t b = 0; b < scenario.bodies.size(); ++b) model.bodies[b].bonds += file_bonds[b];
 
   if (scenario.simulation.perturb > 0.0)
     perturb_positions(system.particles, system.box, scenario.simulation.perturb,
