@@ -27,6 +27,7 @@ int from_lammps_command(const FromLammpsOptions& options) {
   const std::string dir = out.empty() ? fs::current_path().string() : out.parent_path().string();
   const LammpsTranslation translation = translate_lammps_input(options.input, variables, dir);
   const std::string& text = translation.scenario;
+  for (const std::string& warning : translation.warnings) std::cerr << warning << '\n';
   if (translation.data) {
     const std::string data = (fs::path(dir) / translation.data_name).string();
     write_lammps_data(data, *translation.data);

@@ -826,14 +826,14 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
                                 kAxes[d]));
       }
     } else if (style == "wall/lj93") {
-      c.need(8, "fix ID all wall/lj93 FACE EDGE|COORD EPSILON SIGMA CUTOFF");
+      c.need(9, "fix ID all wall/lj93 FACE EDGE|COORD EPSILON SIGMA CUTOFF");
       const std::string& face = c.words[4].text;
       const int a = axis_of(c, 4, face[1] == 'l' ? 'l' : 'h');
       if (a >= dim || periodic_[a]) c.fail(4, "a wall needs boundary f on its axis");
       const bool lo = face[1] == 'l';
       const double position =
           c.words[5].text == "EDGE" ? (lo ? data_->lo[a] : data_->hi[a]) : c.number(5);
-      if (c.words.size() > 8) c.fail(8, "fix wall/lj93 keywords are not translated");
+      if (c.words.size() > 9) c.fail(9, "fix wall/lj93 keywords are not translated");
       walls += fmt::format(
           "\n[[wall]]\nname = {}\naxis = {}\nposition = {}\nside = {}\nkind = \"lj93\"\n"
           "epsilon = {}\nsigma = {}\ncutoff = {}\n",
@@ -1017,6 +1017,33 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
   for (const std::string& file : final_dumps_)
     out += fmt::format("\n[[output.trajectory]]\nformat = \"lammps-dump\"\nevery = {}\nfile = {}\n",
                        std::max<std::int64_t>(total, 1), toml_string(file));
+  // LAMMPS's setup at each run computes fix viscous from the whole-step velocity, its steps from
+  // the half-step one (force/drag.hpp does the latter throughout): runs after the first differ.
+  const bool drag = std::any_of(fixes_.begin(), fixes_.end(),
+                                [](const Fix& f) { return f.command.words[3].text == "viscous"; });
+  if (drag && stages_.size() > 1)
+    result.warnings.push_back(fmt::format(
+        "{}: warning: fix viscous with {} run commands: LAMMPS's setup of each run computes the "
+        "drag from the whole-step velocity, so from the second run on it differs from macromd "
+        "(and from one LAMMPS run of the same length) by O(gamma dt)",
+        input, stages_.size()));
+  // fix move gives a tool its velocity at the first step; step 0's thermo counts the atoms'
+  // own velocity, which macromd's tool already has.
+  for (const Body& b : bodies) {
+    if (b.role != "tool") continue;
+    const bool set = std::any_of(velocity_sets_.begin(), velocity_sets_.end(),
+                                 [&](const Fix& v) { return v.group == b.name; });
+    if (!set)
+      result.warnings.push_back(fmt::format(
+          "{}: warning: tool '{}' has no 'velocity {} set' of its fix move velocity: LAMMPS's "
+          "step-0 thermo counts it at rest, macromd's at its velocity",
+          input, b.name, b.name));
+  }
+  if (langevin_fix)
+    result.warnings.push_back(fmt::format(
+        "{}:{}: warning: fix langevin becomes a stage thermostat: statistically equivalent only, "
+        "LAMMPS's random numbers are its own",
+        langevin_fix->command.file, langevin_fix->command.line));
   result.scenario = std::move(out);
   return result;
 }

@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "macromd/io/lammps_data.hpp"
 
@@ -27,6 +28,8 @@ struct LammpsTranslation {
   std::string scenario;
   std::optional<LammpsData> data;
   std::string data_name;
+  // Where the translated run will not follow LAMMPS step for step, and why (file:line: ...).
+  std::vector<std::string> warnings;
 };
 
 // The scenario TOML for the LAMMPS input at `input_path`, with `variables` (from -var) set

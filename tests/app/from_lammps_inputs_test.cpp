@@ -1,0 +1,268 @@
+// `macromd from-lammps` on inputs that build their atoms with lattice/region/create_box/
+// create_atoms (or read a bonded data file), each run by `lmp` and, translated, by macromd:
+//   - a three-species mixture between two LJ 9-3 walls with a hybrid pair style (lj/cut,
+//     mie/cut, morse), types set by region and by id, velocities set in lattice units, variables
+//     and an included file, thermo_modify norm no;
+//   - a tool moved by fix move in lattice units (LAMMPS's default) pressing a fluid on a base
+//     held by setforce, between reflecting walls, with gravity and drag;
+//   - a bonded sheet (atom_style bond, bond_style harmonic, special_bonds lj 0 1 1) with gravity
+//     and drag and its top row pinned.
+// Temperature, pressure, potential and kinetic energy agree at every step to 1e-9 (relative;
+// pressure against its largest value), final positions matched by id to 1e-7. fix langevin is
+// translated as a statistically equivalent thermostat only, which is checked by its text.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "support/lammps_compare.hpp"
+
+namespace macromd {
+namespace {
+
+using namespace testing_lammps;
+
+constexpr const char* kMixture =
+    R"(# a three-species mixture between LJ 9-3 walls, with a hybrid pair style (lj/cut, mie/cut, morse)
+variable steps index 100
+variable rho equal 0.7
+units lj
+dimension 2
+boundary p f p
+atom_style atomic
+lattice hex ${rho}
+region box block 0 16 0 9 -0.5 0.5
+create_box 3 box
+region fluid block INF INF 1 8 INF INF
+create_atoms 1 region fluid
+region right block 8 INF INF INF INF INF
+set region right type 2
+group low id 1:40
+set group low type 3
+mass 1 1.0
+mass 2 2.0
+mass 3 0.5
+include pairs.in
+neighbor 0.3 bin
+neigh_modify delay 0 every 1 check yes
+group fluid type 1 2 3
+velocity fluid set 0.4 -0.2 0 sum yes
+fix 1 all nve
+fix 2 all wall/lj93 ylo EDGE 1.0 1.0 2.5
+fix 3 all wall/lj93 yhi EDGE 1.5 1.0 2.5
+fix_modify 2 energy yes virial yes
+fix_modify 3 energy yes virial yes
+fix 4 all enforce2d
+timestep 0.004
+thermo 1
+thermo_style custom step temp press pe ke
+thermo_modify norm no format float %.17g
+run ${steps}
+write_dump all custom final.dump id x y z modify sort id format float %.17g
+)";
+
+constexpr const char* kMixturePairs = R"(pair_style hybrid lj/cut 2.5 mie/cut 2.5 morse 2.5
+pair_coeff 1 1 lj/cut 1.0 1.0
+pair_coeff 2 2 mie/cut 0.8 1.05 14.0 7.0
+pair_coeff 3 3 morse 1.2 3.0 1.1 2.2
+pair_coeff 1 2 lj/cut 0.9 1.02 2.6
+pair_coeff 1 3 morse 0.7 2.5 1.05
+pair_coeff 2 3 lj/cut 0.6 1.0
+pair_modify shift yes
+)";
+
+constexpr const char* kToolOnBase =
+    R"(# a tool moved by fix move (units lattice, LAMMPS's default) pressing a fluid on a fixed base
+units lj
+dimension 2
+boundary p f p
+atom_style atomic
+lattice hex 0.8
+region box block 0 14 0 10 -0.5 0.5
+create_box 3 box
+region base block INF INF 0 1.2 INF INF
+create_atoms 3 region base
+region fluid block INF INF 1.6 6.2 INF INF
+create_atoms 1 region fluid
+region tool block 5 9 7 8.2 INF INF
+create_atoms 2 region tool
+mass 1 1.0
+mass 2 4.0
+mass 3 4.0
+pair_style lj/cut 2.5
+pair_coeff * * 1.0 1.0
+pair_coeff 2 3 0.5 1.0
+pair_coeff 3 3 2.0 1.0 1.5
+pair_modify shift yes
+neighbor 0.4 bin
+group fluid type 1
+group tool type 2
+group base type 3
+velocity fluid set 0.1 0.0 0
+velocity tool set 0 -0.3 0
+fix 1 fluid nve
+fix 2 tool move linear 0 -0.3 0
+fix 3 base setforce 0 0 0
+fix 4 all wall/reflect ylo EDGE yhi EDGE
+fix 5 fluid gravity 1.0 vector 0 -1 0
+fix_modify 5 energy yes
+fix 6 fluid viscous 0.5
+fix 7 all enforce2d
+timestep 0.005
+thermo 1
+thermo_style custom step temp press pe ke
+thermo_modify norm yes format float %.17g
+run 120
+write_dump all custom final.dump id x y z modify sort id format float %.17g
+)";
+
+constexpr const char* kSheetSetup = R"(units lj
+dimension 2
+boundary p f p
+atom_style bond
+lattice hex 0.9
+region box block 0 12 0 12 -0.5 0.5
+create_box 2 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20
+region sheet block 0 12 4 9.2 -0.5 0.5
+create_atoms 1 region sheet
+region top block INF INF 8.6 INF INF INF
+group top region top
+set group top type 2
+mass * 1.0
+pair_style lj/cut 2.5
+pair_coeff * * 1.0 1.0
+bond_style harmonic
+bond_coeff 1 50.0 1.0
+special_bonds lj 0 1 1
+create_bonds many all all 1 0.9 1.2
+group free subtract all top
+velocity free create 0.3 4321 loop geom
+write_data sheet.data
+)";
+
+constexpr const char* kSheetRun = R"(units lj
+dimension 2
+boundary p f p
+atom_style bond
+pair_style lj/cut 2.5
+bond_style harmonic
+read_data sheet.data
+pair_coeff * * 1.0 1.0
+pair_modify shift yes
+special_bonds lj 0 1 1
+neighbor 0.3 bin
+neigh_modify delay 0 every 1 check yes
+group top type 2
+group free type 1
+fix 1 free nve
+fix 2 top setforce 0 0 0
+fix 3 free gravity 0.5 vector 0 -1 0
+fix_modify 3 energy yes
+fix 4 free viscous 0.1
+fix 5 all enforce2d
+timestep 0.002
+thermo 1
+thermo_style custom step temp press pe ke evdwl ebond
+thermo_modify norm yes format float %.17g
+run 200
+write_dump all custom final.dump id x y z ix iy modify sort id format float %.17g
+)";
+
+// Runs `run.in` in `dir` with lmp and, translated, with macromd; compares every step and the
+// final positions by id.
+void expect_agreement(const fs::path& dir, std::size_t steps, std::size_t atoms) {
+  ASSERT_TRUE(run_lmp(dir, "run.in", "run.log"))
+      << "lmp failed or is missing (install the Debian package lammps): "
+      << read_text(dir / "run.log.out");
+  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps run.in --out run.toml 2> translate.err",
+                              dir.string(), MACROMD_BINARY)),
+            0)
+      << read_text(dir / "translate.err");
+  ASSERT_EQ(shell(fmt::format("cd {} && OMP_NUM_THREADS=1 {} run --quiet run.toml --out out > "
+                              "run.err 2>&1",
+                              dir.string(), MACROMD_BINARY)),
+            0)
+      << read_text(dir / "run.err") << read_text(dir / "run.toml");
+  const Columns lmp = read_lammps_thermo(dir / "run.log");
+  const Columns ours = read_csv(dir / "out" / "thermo.csv");
+  ASSERT_EQ(lmp.at("Step").size(), steps + 1);
+  ASSERT_EQ(ours.at("step").size(), steps + 1);
+  const std::vector<std::pair<std::string, std::string>> pairs = {{"temperature", "Temp"},
+                                                                  {"pressure", "Press"},
+                                                                  {"potential_energy", "PotEng"},
+                                                                  {"kinetic_energy", "KinEng"}};
+  for (const auto& [name, lmp_name] : pairs) {
+    const double floor = name == "pressure" ? largest_abs(lmp.at(lmp_name)) : 0.0;
+    const double worst = worst_relative(ours.at(name), lmp.at(lmp_name), floor);
+    std::cout << fmt::format("{} vs LAMMPS {}: largest relative difference {:.3g}\n", name,
+                             lmp_name, worst);
+    EXPECT_LE(worst, 1e-9) << name;
+  }
+  const auto theirs = dump_by_id(dir / "final.dump");
+  const auto mine = dump_by_id(dir / "out" / "final.dump");
+  EXPECT_EQ(theirs.size(), atoms);
+  const double worst = worst_distance(theirs, mine);
+  std::cout << fmt::format("final positions by id: largest distance {:.3g}\n", worst);
+  EXPECT_LE(worst, 1e-7);
+}
+
+TEST(FromLammpsInputs, MixtureBetweenLjWallsWithHybridPairStyleMatchesLammps) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_mixture");
+  std::ofstream(dir / "run.in") << kMixture;
+  std::ofstream(dir / "pairs.in") << kMixturePairs;
+  expect_agreement(dir, 100, 240);
+  const std::string scenario = read_text(dir / "run.toml");
+  for (const char* potential : {"potential = \"mie\"", "potential = \"morse\"", "kind = \"lj93\""})
+    EXPECT_NE(scenario.find(potential), std::string::npos) << potential;
+  fs::remove_all(dir);
+}
+
+TEST(FromLammpsInputs, ToolMovedInLatticeUnitsOnFixedBaseMatchesLammps) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_tool");
+  std::ofstream(dir / "run.in") << kToolOnBase;
+  expect_agreement(dir, 120, 182);
+  fs::remove_all(dir);
+}
+
+TEST(FromLammpsInputs, BondedSheetWithGravityDragAndPinnedRowMatchesLammps) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_sheet");
+  std::ofstream(dir / "setup.in") << kSheetSetup;
+  ASSERT_TRUE(run_lmp(dir, "setup.in", "setup.log")) << read_text(dir / "setup.log.out");
+  std::ofstream(dir / "run.in") << kSheetRun;
+  expect_agreement(dir, 200, 132);
+  EXPECT_NE(read_text(dir / "run.toml").find("bond_types = { \"1\" = { stiffness = 100.0"),
+            std::string::npos)
+      << "bond_coeff 1 50.0 1.0 is k = 2 K = 100";
+  fs::remove_all(dir);
+}
+
+TEST(FromLammpsInputs, LangevinIsAStatisticallyEquivalentThermostatAndSaysSo) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_langevin");
+  std::string script = kToolOnBase;
+  const std::string fix = "fix 6 fluid viscous 0.5\n";
+  script.replace(script.find(fix), fix.size(), "fix 6 fluid langevin 0.8 0.8 2.0 48279\n");
+  std::ofstream(dir / "run.in") << script;
+  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps run.in --out run.toml 2> translate.err",
+                              dir.string(), MACROMD_BINARY)),
+            0)
+      << read_text(dir / "translate.err");
+  EXPECT_NE(read_text(dir / "translate.err")
+                .find("fix langevin becomes a stage thermostat: statistically equivalent only"),
+            std::string::npos)
+      << read_text(dir / "translate.err");
+  EXPECT_NE(read_text(dir / "run.toml")
+                .find("thermostat = { type = \"langevin\", temperature = 0.8, damping = 2.0 }"),
+            std::string::npos)
+      << read_text(dir / "run.toml");
+  ASSERT_EQ(shell(fmt::format("cd {} && OMP_NUM_THREADS=1 {} run --quiet run.toml --out out > "
+                              "run.err 2>&1",
+                              dir.string(), MACROMD_BINARY)),
+            0)
+      << read_text(dir / "run.err");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace macromd
