@@ -1,17 +1,21 @@
 #pragma once
 // `macromd from-lammps`: a LAMMPS input script translated into a scenario (docs/from-lammps.md),
-// for the subset macro-scale users write around a data file: units lj, dimension, boundary,
-// atom_style atomic, read_data, mass, group (type, id, subtract), pair_style lj/cut with
-// pair_coeff and pair_modify shift yes, neighbor/neigh_modify, timestep, fix nve, setforce 0 0 0,
-// move linear, gravity, viscous, wall/reflect, wall/lj93, enforce2d, thermo, thermo_style,
-// thermo_modify norm, run, dump, write_dump, include, and variables `${name}` / `$x` set by
-// `variable` (index, string, equal with a number) or given on the command line. Every other
-// command is refused at its line, naming it; nothing is dropped silently.
+// for the subset macro-scale users write: units lj, dimension, boundary, atom_style atomic, bond,
+// molecular or full, lattice/region block/create_box/create_atoms (app/lammps_lattice.hpp) or
+// read_data, mass, group (type, id, region, subtract), set ... type, velocity set, pair_style
+// lj/cut, mie/cut, morse, zero and hybrid with pair_coeff and pair_modify shift yes, bond_style
+// harmonic with bond_coeff, special_bonds lj 0 1 1, neighbor/neigh_modify, timestep, fix nve,
+// setforce 0 0 0, move linear, gravity, viscous, langevin (statistically equivalent only),
+// wall/reflect, wall/lj93, enforce2d, thermo, thermo_style, thermo_modify norm, run, dump,
+// write_dump, include, and variables `${name}` / `$x` set by `variable` (index, string, equal
+// with a number) or given on the command line. Every other command is refused at its line,
+// naming it; nothing is dropped silently.
 //
 // Atoms become bodies by what moves them: a `fix move linear` group is a tool, a `setforce 0 0 0`
 // group (at rest) or atoms no fix integrates are fixed, the rest (integrated by `fix nve`) free.
-// Each body takes its atoms from the data file by id (`import.ids`), every type T is species
-// "typeT", and thermo follows LAMMPS's conventions (`thermo_com = "kept"`).
+// Each body takes its atoms from the data file by id (`import.ids`) and keeps their ids
+// (`import.keep_ids`), every type T is species "typeT", and thermo follows LAMMPS's conventions
+// (`thermo_com = "kept"`).
 #include <map>
 #include <optional>
 #include <string>
