@@ -124,6 +124,7 @@ void Particles<D>::write_state(StateWriter& out) const {
   out.put_vector(std::vector<int>(species.begin(), species.begin() + n_local_));
   out.put_vector(std::vector<std::int64_t>(id.begin(), id.begin() + n_local_));
   out.put_vector(std::vector<int>(group.begin(), group.begin() + n_local_));
+  for (int d = 0; d < D; ++d) out.put_vector(image[d]);
 }
 
 template <int D>
@@ -138,11 +139,12 @@ void Particles<D>::read_state(StateReader& in) {
   species = in.get_vector<int>();
   id = in.get_vector<std::int64_t>();
   group = in.get_vector<int>();
+  for (int d = 0; d < D; ++d) image[d] = in.get_vector<int>();
   n_local_ = id.size();
   bool consistent = species.size() == n_local_ && group.size() == n_local_;
   for (int d = 0; d < D; ++d)
     consistent = consistent && x[d].size() == n_local_ && v[d].size() == n_local_ &&
-                 f[d].size() == n_local_;
+                 f[d].size() == n_local_ && image[d].size() == n_local_;
   if (!consistent) throw RunError("the saved particle columns differ in length");
   pe.assign(n_local_, 0.0);
   for (auto& column : virial) column.assign(n_local_, 0.0);
