@@ -238,7 +238,7 @@ TEST(FromLammpsInputs, BondedSheetWithGravityDragAndPinnedRowMatchesLammps) {
   fs::remove_all(dir);
 }
 
-TEST(FromLammpsInputs, LangevinIsAStatisticallyEquivalentThermostatAndSaysSo) {
+TEST(FromLammpsInputs, LangevinAndVelocityCreateAreStatisticallyEquivalentAndSaySo) {
   const fs::path dir = fresh_dir("macromd_from_lammps_langevin");
   std::string script = kToolOnBase;
   const std::string fix = "fix 6 fluid viscous 0.5\n";
@@ -261,6 +261,23 @@ TEST(FromLammpsInputs, LangevinIsAStatisticallyEquivalentThermostatAndSaysSo) {
                               dir.string(), MACROMD_BINARY)),
             0)
       << read_text(dir / "run.err");
+  // velocity create: refused, or with --statistical the free body's temperature.
+  const std::string set = "velocity fluid set 0.1 0.0 0\n";
+  script.replace(script.find(set), set.size(), "velocity fluid create 0.5 4321\n");
+  std::ofstream(dir / "create.in") << script;
+  EXPECT_NE(shell(fmt::format("cd {} && {} from-lammps create.in --out create.toml 2> create.err",
+                              dir.string(), MACROMD_BINARY)),
+            0);
+  EXPECT_NE(read_text(dir / "create.err").find("velocity create is not translated"),
+            std::string::npos);
+  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps create.in --statistical --out create.toml "
+                              "2> create.err",
+                              dir.string(), MACROMD_BINARY)),
+            0)
+      << read_text(dir / "create.err");
+  EXPECT_NE(read_text(dir / "create.err").find("statistically equivalent only"), std::string::npos);
+  EXPECT_NE(read_text(dir / "create.toml").find("temperature = 0.5\n"), std::string::npos)
+      << read_text(dir / "create.toml");
   fs::remove_all(dir);
 }
 

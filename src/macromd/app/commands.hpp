@@ -44,6 +44,7 @@ struct FromLammpsOptions {  // `macromd from-lammps IN_FILE ...` (app/from_lammp
   std::string input;
   std::string out;                     // scenario file; empty: standard output
   std::vector<std::string> variables;  // --var NAME=VALUE, as LAMMPS's -var NAME VALUE
+  bool statistical = false;            // --statistical: velocity create as a body temperature
 };
 
 int run_command(const RunOptions& options);

@@ -25,7 +25,8 @@ int from_lammps_command(const FromLammpsOptions& options) {
   namespace fs = std::filesystem;
   const fs::path out = options.out.empty() ? fs::path() : fs::absolute(options.out);
   const std::string dir = out.empty() ? fs::current_path().string() : out.parent_path().string();
-  const LammpsTranslation translation = translate_lammps_input(options.input, variables, dir);
+  const LammpsTranslation translation =
+      translate_lammps_input(options.input, variables, dir, options.statistical);
   const std::string& text = translation.scenario;
   for (const std::string& warning : translation.warnings) std::cerr << warning << '\n';
   if (translation.data) {

@@ -199,7 +199,8 @@ struct Fix {
 // Everything the script set up, gathered command by command, then written as a scenario.
 class Translator {
  public:
-  explicit Translator(std::string scenario_dir) : scenario_dir_(std::move(scenario_dir)) {}
+  Translator(std::string scenario_dir, bool statistical)
+      : scenario_dir_(std::move(scenario_dir)), statistical_(statistical) {}
 
   void handle(const Command& c) {
     const std::string& n = c.name();
@@ -623,9 +624,20 @@ class Translator {
 
   void velocity(const Command& c) {
     c.need(3, "velocity GROUP set VX VY VZ");
-    if (c.words[2].text == "create")
-      c.fail(2, "velocity create is not translated: LAMMPS's random generator is its own",
-             "write the velocities to the data file (write_data) and read them with read_data");
+    if (c.words[2].text == "create") {
+      if (!statistical_)
+        c.fail(2, "velocity create is not translated: LAMMPS's random generator is its own",
+               "write the velocities to the data file (write_data) and read them with read_data, "
+               "or accept a statistically equivalent start with --statistical");
+      // --statistical: the free body's Maxwell-Boltzmann temperature (zero net momentum).
+      c.need(5, "velocity GROUP create TEMP SEED");
+      need_data(c);
+      if (c.number(3) < 0.0) c.fail(3, "the temperature must not be negative");
+      velocity_create_ = {c, c.words[1].text};
+      create_temperature_ = c.number(3);
+      (void)group_named(c, 1);
+      return;
+    }
     if (c.words[2].text != "set") c.fail(2, "only 'velocity GROUP set VX VY VZ' is translated");
     need_data(c);
     c.need(6, "velocity GROUP set VX VY VZ [sum no] [units box|lattice]");
@@ -674,6 +686,9 @@ class Translator {
   }
 
   std::string scenario_dir_;
+  bool statistical_ = false;  // --statistical: velocity create becomes a temperature
+  std::optional<Fix> velocity_create_;
+  double create_temperature_ = 0.0;
   std::string atom_style_ = "atomic";
   LammpsLattice lattice_;  // style empty: no lattice command yet
   std::map<std::string, LammpsBlock> regions_;
@@ -977,10 +992,13 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
     out +=
         fmt::format("\n[[body]]\nname = {}\nrole = {}\n", toml_string(b.name), toml_string(b.role));
     if (b.role == "tool") out += fmt::format("velocity = {}\n", toml_floats(b.velocity));
+    const bool created = velocity_create_ && b.role == "free";
+    if (created) out += fmt::format("temperature = {}\n", toml_float(create_temperature_));
     out += fmt::format(
         "import = {{ format = \"lammps-data\", file = {}, species_map = {{ {} }}, ids = {}, "
-        "masses = \"species\", keep_ids = true{} }}\n",
-        toml_string(data.string()), species_map, id_ranges(b.ids), bond_types);
+        "masses = \"species\", keep_ids = true{}{} }}\n",
+        toml_string(data.string()), species_map, id_ranges(b.ids), bond_types,
+        created ? ", velocities = false" : "");
   }
   // A field on a group acts on the free bodies that make up the group (LAMMPS's fixes on moved
   // or unintegrated atoms change nothing there, and macromd's fields act on free bodies only).
@@ -1039,6 +1057,19 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
           "step-0 thermo counts it at rest, macromd's at its velocity",
           input, b.name, b.name));
   }
+  if (velocity_create_) {
+    // The group must be the free atoms: macromd gives a body a temperature, not a group.
+    const std::set<std::int64_t>& members = groups_.at(velocity_create_->group);
+    if (members != free.ids)
+      velocity_create_->command.fail(1, fmt::format("velocity create on group '{}', which is not "
+                                                    "exactly the free atoms (the nve atoms no "
+                                                    "other fix moves)",
+                                                    velocity_create_->group));
+    result.warnings.push_back(fmt::format(
+        "{}:{}: warning: velocity create becomes the free body's temperature (Maxwell-Boltzmann, "
+        "zero net momentum): statistically equivalent only, LAMMPS's random numbers are its own",
+        velocity_create_->command.file, velocity_create_->command.line));
+  }
   if (langevin_fix)
     result.warnings.push_back(fmt::format(
         "{}:{}: warning: fix langevin becomes a stage thermostat: statistically equivalent only, "
@@ -1052,9 +1083,9 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
 
 LammpsTranslation translate_lammps_input(const std::string& input_path,
                                          const std::map<std::string, std::string>& variables,
-                                         const std::string& scenario_dir) {
+                                         const std::string& scenario_dir, bool statistical) {
   Reader reader(variables);
-  Translator translator(scenario_dir);
+  Translator translator(scenario_dir, statistical);
   reader.read(input_path, SourcePosition{input_path, 0, 0},
               [&](const Command& c) { translator.handle(c); });
   return translator.scenario(input_path);

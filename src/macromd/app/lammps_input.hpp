@@ -39,9 +39,10 @@ struct LammpsTranslation {
 // The scenario TOML for the LAMMPS input at `input_path`, with `variables` (from -var) set
 // first. `scenario_dir` is the folder the scenario will be written to: the data file's path is
 // written relative to it. Throws InputError at the input's file:line:column for a command outside
-// the subset or a malformed one.
+// the subset or a malformed one. With `statistical`, `velocity ... create` becomes the free
+// body's temperature (statistically equivalent only); otherwise it is refused.
 [[nodiscard]] LammpsTranslation translate_lammps_input(
     const std::string& input_path, const std::map<std::string, std::string>& variables,
-    const std::string& scenario_dir);
+    const std::string& scenario_dir, bool statistical = false);
 
 }  // namespace macromd

@@ -183,6 +183,8 @@ int main(int argc, char** argv) {
   from_lammps_cmd
       ->add_option("--var", from_lammps.variables, "NAME=VALUE, as LAMMPS's -var (repeatable)")
       ->allow_extra_args(false);
+  from_lammps_cmd->add_flag("--statistical", from_lammps.statistical,
+                            "accept a statistically equivalent start for velocity create");
   std::string keys_prefix;
   CLI::App* keys_cmd = app.add_subcommand(
       "keys", "list the scenario keys: type, range, default, meaning (docs/scenario.md)");
