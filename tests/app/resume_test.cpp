@@ -68,12 +68,19 @@ void expect_same_outputs(const fs::path& expected, const fs::path& actual,
   for (const auto& [name, bytes] : b) names_b.push_back(name);
   ASSERT_EQ(names_a, names_b) << "the resumed run wrote other files";
   for (const auto& [name, bytes] : a)
-    EXPECT_TRUE(bytes == b.at(name)) << name << " differs (" << bytes.size() << " against "
-                                     << b.at(name).size() << " bytes)";
+    EXPECT_TRUE(bytes == b.at(name))
+        << name << " differs (" << bytes.size() << " against " << b.at(name).size() << " bytes)";
 }
 
 nlohmann::json manifest_of(const fs::path& run) {
   return nlohmann::json::parse(slurp(run / "manifest.json"));
+}
+
+// What a run killed outright leaves in its manifest: "running".
+void mark_killed(const fs::path& run) {
+  nlohmann::json m = manifest_of(run);
+  m["status"] = "running";
+  std::ofstream(run / "manifest.json") << m.dump();
 }
 
 std::vector<fs::path> checkpoints_of(const fs::path& run) {
@@ -191,8 +198,8 @@ class ResumeFixture : public ::testing::Test {
   // The uninterrupted run, without checkpoints.
   fs::path reference(const Case& c) {
     const fs::path out = dir_.path() / (c.name + "-reference");
-    const auto r = run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets,
-                                           out.string()));
+    const auto r =
+        run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets, out.string()));
     EXPECT_EQ(r.status, 0) << r.output;
     return out;
   }
@@ -204,9 +211,8 @@ class ResumeFixture : public ::testing::Test {
 void expect_resumes_from_every_checkpoint(const Case& c, const fs::path& ref, const fs::path& root,
                                           int every) {
   const fs::path out = root / (c.name + "-checkpointed");
-  const std::string sets =
-      fmt::format("{} --set output.checkpoint.every={} --set output.checkpoint.keep=1000", c.sets,
-                  every);
+  const std::string sets = fmt::format(
+      "{} --set output.checkpoint.every={} --set output.checkpoint.keep=1000", c.sets, every);
   const auto r =
       run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, sets, out.string()));
   ASSERT_EQ(r.status, 0) << r.output;
@@ -219,6 +225,7 @@ void expect_resumes_from_every_checkpoint(const Case& c, const fs::path& ref, co
     fs::copy(out, copy, fs::copy_options::recursive);
     for (std::size_t newer = k + 1; newer < all.size(); ++newer)
       fs::remove(copy / "checkpoints" / all[newer].filename());
+    mark_killed(copy);
     const auto resumed = run_macromd("resume --quiet " + copy.string());
     ASSERT_EQ(resumed.status, 0) << resumed.output;
     expect_same_outputs(out, copy);
@@ -246,6 +253,21 @@ TEST_F(ResumeFixture, BondedFallingSheet) {
   const Case c{"sheet", kExamples + "/fig9-falling-sheet.toml",
                "--set stage.fall.steps=600 --set output.image=[]"};
   expect_resumes_from_every_checkpoint(c, reference(c), dir_.path(), 150);
+}
+
+// Checkpoints by wall time: a few milliseconds apart here (30 minutes by default). Where they
+// fall depends on the machine's speed, and still the results do not.
+TEST_F(ResumeFixture, CheckpointsByWallTimeChangeNothing) {
+  const Case c{"minutes", write_scenario(everything_scenario()).string(), ""};
+  const fs::path ref = reference(c);
+  const fs::path out = dir_.path() / "by-minutes";
+  const auto r = run_macromd(
+      fmt::format("run --quiet {} --out {} --set output.checkpoint.minutes=0.0002 --set "
+                  "output.checkpoint.keep=1000",
+                  c.scenario, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_GE(checkpoints_of(out).size(), 2u);
+  expect_same_outputs(ref, out, /*other_checkpoints=*/true);
 }
 
 // Starts `macromd run` in the background; its output goes to `log`.
@@ -283,8 +305,8 @@ std::string long_everything() {
 }
 
 // Stops a run with `signal_number` while it writes, and resumes it.
-void expect_signal_then_resume(const fs::path& root, const fs::path& scenario,
-                               const fs::path& ref, int signal_number, int expected_status) {
+void expect_signal_then_resume(const fs::path& root, const fs::path& scenario, const fs::path& ref,
+                               int signal_number, int expected_status) {
   const fs::path out = root / fmt::format("signal-{}", signal_number);
   const fs::path log = root / "log.txt";
   const pid_t pid = start({"run", "--quiet", scenario.string(), "--out", out.string()}, log);
@@ -345,8 +367,8 @@ TEST_F(ResumeFixture, ADamagedOrTruncatedCheckpointIsRejectedAndThePreviousOneUs
   const fs::path ref = reference(c);
   for (const bool truncate : {false, true}) {
     const fs::path out = dir_.path() / fmt::format("damaged-{}", truncate);
-    const auto r = run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets,
-                                           out.string()));
+    const auto r =
+        run_macromd(fmt::format("run --quiet {} {} --out {}", c.scenario, c.sets, out.string()));
     ASSERT_EQ(r.status, 0) << r.output;
     const std::vector<fs::path> kept = checkpoints_of(out);
     ASSERT_EQ(kept.size(), 2u) << "keep = 2 by default";
@@ -356,6 +378,7 @@ TEST_F(ResumeFixture, ADamagedOrTruncatedCheckpointIsRejectedAndThePreviousOneUs
     else
       bytes[bytes.size() / 3] ^= 0x10;
     std::ofstream(kept.back(), std::ios::binary | std::ios::trunc) << bytes;
+    mark_killed(out);
     const auto resumed = run_macromd("resume --quiet " + out.string());
     ASSERT_EQ(resumed.status, 0) << resumed.output;
     EXPECT_NE(resumed.output.find(truncate ? "is truncated" : "is damaged"), std::string::npos)
@@ -384,6 +407,7 @@ TEST_F(ResumeFixture, H5mdDatasetsMatchAfterAResume) {
   const std::vector<fs::path> all = checkpoints_of(out);
   ASSERT_GE(all.size(), 4u);
   for (std::size_t newer = 3; newer < all.size(); ++newer) fs::remove(all[newer]);
+  mark_killed(out);
   const auto resumed = run_macromd("resume --quiet " + out.string());
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(manifest_of(out)["resumed"]["step"], 210);
@@ -429,6 +453,12 @@ TEST_F(ResumeFixture, ACheckpointOfAnotherScenarioIsRefused) {
                                     scenario.string(), b.string()))
                 .status,
             0);
+  const auto complete = run_macromd("resume " + b.string());
+  EXPECT_EQ(complete.status, 2) << complete.output;
+  EXPECT_NE(complete.output.find("is complete: there is nothing to resume"), std::string::npos)
+      << complete.output;
+  mark_killed(a);
+  mark_killed(b);
   fs::remove_all(b / "checkpoints");
   fs::copy(a / "checkpoints", b / "checkpoints");
   const auto r = run_macromd("resume " + b.string());

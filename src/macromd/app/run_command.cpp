@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "macromd/app/checkpointing.hpp"
 #include "macromd/app/commands.hpp"
@@ -122,9 +124,9 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
               << " before the run started; nothing was written\n";
     return 128 + signal_number;
   }
-  const RunDirectory held = resume ? RunDirectory::reopen(dir)
-                                   : RunDirectory::create(dir, options.force,
-                                                          RunDirectoryKind::kRun, inputs);
+  const RunDirectory held =
+      resume ? RunDirectory::reopen(dir)
+             : RunDirectory::create(dir, options.force, RunDirectoryKind::kRun, inputs);
   const auto in_dir = [&dir](const char* file) {
     return (std::filesystem::path(dir) / file).string();
   };
@@ -146,6 +148,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
   manifest.dimension = D;
   manifest.seed = scenario.simulation.seed;
   manifest.threads = omp_get_max_threads();
+  const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
+  manifest.omp_wait_policy = wait_policy ? wait_policy : "libgomp's default (spin, then sleep)";
   manifest.host = host_name();
   manifest.start_time = utc_now_iso8601();
   manifest.particles = static_cast<std::int64_t>(particles);
@@ -208,8 +212,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
     try {
       sim.restore(state);
     } catch (const RunError& e) {
-      throw CheckpointError(
-          fmt::format("checkpoint {}: {}", resume->checkpoint.path, e.what()));
+      throw CheckpointError(fmt::format("checkpoint {}: {}", resume->checkpoint.path, e.what()));
     }
   }
   if (!options.quiet) {
@@ -306,6 +309,14 @@ int resume_command(const ResumeOptions& options) {
   if (!std::filesystem::exists(resolved))
     throw InputError(fmt::format("'{}' is not a run directory of macromd: it has no {}",
                                  options.run_dir, "scenario.resolved.toml"));
+  {
+    std::ifstream in(dir / "manifest.json");
+    const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+    if (!manifest.is_discarded() && manifest.value("status", "") == "completed")
+      throw InputError(
+          fmt::format("the run in '{}' is complete: there is nothing to resume", options.run_dir),
+          {}, "run it again with macromd run --force to replace it");
+  }
   if (options.threads > 0) omp_set_num_threads(options.threads);
   // The run as it was resolved when it started: edits of the scenario file since change nothing.
   const Scenario scenario = load_scenario(resolved, {});
@@ -316,8 +327,7 @@ int resume_command(const ResumeOptions& options) {
   run.max_memory = options.max_memory;
   run.command_line = options.command_line;
   run.threads = options.threads;
-  return with_dimension(scenario,
-                        [&]<int D>() { return run_scenario<D>(scenario, run, &from); });
+  return with_dimension(scenario, [&]<int D>() { return run_scenario<D>(scenario, run, &from); });
 }
 
 int run_command(const RunOptions& options) {
