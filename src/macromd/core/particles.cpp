@@ -33,6 +33,7 @@ void Particles<D>::add(const Vec<D>& r, const Vec<D>& u, int species_index, std:
   for (int d = 0; d < D; ++d) {
     x[d].push_back(r[d]);
     v[d].push_back(u[d]);
+    image[d].push_back(0);
   }
   species.push_back(species_index);
   id.push_back(global_id);
@@ -97,6 +98,7 @@ void Particles<D>::permute(std::span<const std::uint32_t> order) {
   for (int d = 0; d < D; ++d) {
     permute_column(x[d], order);
     permute_column(v[d], order);
+    permute_column(image[d], order);
   }
   permute_column(species, order);
   permute_column(id, order);
@@ -110,6 +112,7 @@ void Particles<D>::remove_flagged(std::span<const char> remove) {
   for (int d = 0; d < D; ++d) {
     compact_column(x[d], remove);
     compact_column(v[d], remove);
+    compact_column(image[d], remove);
   }
   compact_column(species, remove);
   compact_column(id, remove);
@@ -134,6 +137,7 @@ void Particles<D>::write_state(StateWriter& out) const {
   out.put_vector(std::vector<int>(species.begin(), species.begin() + n_local_));
   out.put_vector(std::vector<std::int64_t>(id.begin(), id.begin() + n_local_));
   out.put_vector(std::vector<int>(group.begin(), group.begin() + n_local_));
+  for (int d = 0; d < D; ++d) out.put_vector(image[d]);
 }
 
 template <int D>
@@ -148,11 +152,12 @@ void Particles<D>::read_state(StateReader& in) {
   species = in.get_vector<int>();
   id = in.get_vector<std::int64_t>();
   group = in.get_vector<int>();
+  for (int d = 0; d < D; ++d) image[d] = in.get_vector<int>();
   n_local_ = id.size();
   bool consistent = species.size() == n_local_ && group.size() == n_local_;
   for (int d = 0; d < D; ++d)
-    consistent =
-        consistent && x[d].size() == n_local_ && v[d].size() == n_local_ && f[d].size() == n_local_;
+    consistent = consistent && x[d].size() == n_local_ && v[d].size() == n_local_ &&
+                 f[d].size() == n_local_ && image[d].size() == n_local_;
   if (!consistent) throw RunError("the saved particle columns differ in length");
   pe.assign(n_local_, 0.0);
   for (auto& column : virial) column.assign(n_local_, 0.0);

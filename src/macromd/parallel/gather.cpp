@@ -10,6 +10,7 @@ struct GatherRecord {
   double x[D], v[D], u[D], f[D];  // u: whole-step velocity
   double pe;
   double virial[kSymComponents<D>];
+  std::int32_t image[D];
   std::int64_t id;
   std::int32_t species, group;
 };
@@ -29,6 +30,7 @@ void gather_system(const Communicator& comm, const System<D>& local,
       r.v[d] = p.v[d][i];
       r.u[d] = with_velocity ? velocity[d][i] : 0.0;
       r.f[d] = p.f[d][i];
+      r.image[d] = p.image[d][i];
     }
     r.pe = p.pe[i];
     for (int k = 0; k < kSymComponents<D>; ++k) r.virial[k] = p.virial[k][i];
@@ -72,6 +74,7 @@ void gather_system(const Communicator& comm, const System<D>& local,
     const GatherRecord<D>& r = records[i];
     for (int d = 0; d < D; ++d) {
       s.particles.f[d][i] = r.f[d];
+      s.particles.image[d][i] = r.image[d];
       out.velocity[d][i] = r.u[d];
     }
     s.particles.pe[i] = r.pe;

@@ -11,6 +11,7 @@ template <int D>
 struct ParticleRecord {
   double x[D];
   double v[D];
+  std::int32_t image[D];  // periodic images crossed (owned particles; 0 for a ghost's record)
   std::int64_t id;
   std::int32_t species;
   std::int32_t group;
@@ -26,6 +27,7 @@ template <int D>
     r.v[d] = p.v[d][i];
   }
   r.x[axis] += shift;
+  for (int d = 0; d < D; ++d) r.image[d] = i < p.n_local() ? p.image[d][i] : 0;
   r.id = p.id[i];
   r.species = p.species[i];
   r.group = p.group[i];

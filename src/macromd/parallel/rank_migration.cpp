@@ -10,8 +10,10 @@ namespace {
 
 template <int D>
 void append_owned(Particles<D>& p, const std::vector<std::byte>& bytes) {
-  for (const ParticleRecord<D>& r : records_of<ParticleRecord<D>>(bytes))
+  for (const ParticleRecord<D>& r : records_of<ParticleRecord<D>>(bytes)) {
     p.add(position_of(r), velocity_of(r), r.species, r.id, r.group);
+    for (int d = 0; d < D; ++d) p.image[d].back() = r.image[d];
+  }
 }
 
 }  // namespace

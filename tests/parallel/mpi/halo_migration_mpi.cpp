@@ -67,6 +67,7 @@ struct Seen {
   std::int32_t ghost;  // 0 owned, 1 ghost
   double x[D];
   double v[D];
+  std::int32_t image[D];  // owned only
 };
 
 // Every particle and ghost of every rank, on rank 0.
@@ -74,10 +75,11 @@ template <int D>
 std::vector<Seen<D>> collect(const Particles<D>& p) {
   std::vector<Seen<D>> mine;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    Seen<D> s{p.id[i], comm().rank(), i >= p.n_local(), {}, {}};
+    Seen<D> s{p.id[i], comm().rank(), i >= p.n_local(), {}, {}, {}};
     for (int d = 0; d < D; ++d) {
       s.x[d] = p.x[d][i];
       s.v[d] = p.v[d][i];
+      s.image[d] = i < p.n_local() ? p.image[d][i] : 0;
     }
     mine.push_back(s);
   }
@@ -236,6 +238,7 @@ void check_migration(int c) {
     for (int d = 0; d < D; ++d) {
       EXPECT_EQ(it->second.x[d], p.x[d][i]);
       EXPECT_EQ(it->second.v[d], p.v[d][i]);
+      EXPECT_EQ(it->second.image[d], p.image[d][i]) << "image flags travel with the particle";
     }
   }
 }
