@@ -27,7 +27,7 @@ TEST(LineProfile, StripThroughALatticeGivesTheExactDensityPerBin) {
   ASSERT_EQ(w.table.rows, 10u);
   for (std::size_t k = 0; k < 10; ++k) {
     EXPECT_DOUBLE_EQ(w.distance[k], 1.1 + 2.2 * static_cast<double>(k));
-    EXPECT_EQ(testing::values(FieldWindow{0, 0, 0, 0, {}, w.table}, "samples")[k], 4.0);
+    EXPECT_EQ(testing::values(FieldWindow{0, 0, 0, 0, {}, w.table, {}}, "samples")[k], 4.0);
     EXPECT_DOUBLE_EQ(w.table.find("number_density")->values[k], 4.0 / (2.2 * 2.2));
   }
 }

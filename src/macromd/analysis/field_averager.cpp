@@ -47,6 +47,7 @@ void FieldAverager<D>::observe(const System<D>& system, const StepInfo<D>& info)
   w.grid = g;
   const std::vector<double> volume(g.size(), g.cell_volume());
   w.table = sums_->table(volume, settings_.fields, settings_.min_samples, species_);
+  w.overlays = collect_overlays(system, settings_.outline);
   for (const auto& sink : sinks_) sink->write(w);
   last_ = std::move(w);
   ++written_;

@@ -22,6 +22,7 @@ struct FieldAveragerSettings {
   std::int64_t min_samples = 1;   // particle-samples a cell needs to be valid
   std::vector<double> cell_size;  // requested, per axis (the grid rounds it to tile the box)
   FieldSelection fields;
+  std::vector<std::string> outline;  // bodies outlined on the maps (tools always are)
 };
 
 template <int D>

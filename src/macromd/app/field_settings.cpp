@@ -134,7 +134,7 @@ FieldOutputSettings read_field_settings(const OutputSpec& spec, const Scenario& 
   OutputOptions o(spec, label_of(spec, "field", "fields"));
   allow_only(o, spec,
              {"name", "samples", "min_samples", "fields", "cell_size", "images", "arrows",
-              "colormap", "size", "slice_axis", "slice_position", "range"});
+              "colormap", "size", "slice_axis", "slice_position", "range", "outline"});
   FieldOutputSettings out;
   const Common c = read_common(o, spec, scenario, "fields");
   out.name = c.name;
@@ -199,6 +199,17 @@ FieldOutputSettings read_field_settings(const OutputSpec& spec, const Scenario& 
             fmt::format("expected [min, max] with min < max, got [{}, {}]", range[0], range[1]));
     m.range = std::array<double, 2>{range[0], range[1]};
   }
+  a.outline = o.strings("outline").value_or(Names{});
+  for (const auto& body : a.outline) {
+    Names bodies;
+    for (const auto& b : scenario.bodies) bodies.push_back(b.name);
+    if (!contains(bodies, body))
+      o.fail("outline", fmt::format("no body named '{}'", body),
+             suggestion_hint(body, bodies, "bodies:"));
+  }
+  o.check(a.outline.empty() || !m.images.empty(), "outline",
+          "outlines are drawn over images: list some");
+  o.check(a.outline.empty() || dim == 2, "outline", "applies to 2D runs only; this one is 3D");
   if (o.has("size")) {
     const auto size = *o.numbers("size", 2);
     for (int k = 0; k < 2; ++k) {

@@ -20,6 +20,7 @@
 #include "macromd/app/run_directory.hpp"
 #include "macromd/app/scenario_loading.hpp"
 #include "macromd/app/sweep_curves.hpp"
+#include "macromd/app/sweep_plot.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/io/csv_field.hpp"
@@ -241,7 +242,8 @@ constexpr const char* kPanelDirectory = "panel";
 void write_sweep_summary(const std::string& dir, const std::vector<std::string>& runs,
                          const std::vector<std::string>& keys,
                          const std::vector<std::vector<std::string>>& values,
-                         const std::vector<double>& x, int copies) {
+                         const std::vector<double>& x, int copies,
+                         const std::vector<SummaryColumn>& extra) {
   // Columns in the order first seen over the runs, so that a probe or thermo column that only
   // some runs have still gets its place (empty where a run lacks it).
   std::vector<std::string> columns;
@@ -265,6 +267,9 @@ void write_sweep_summary(const std::string& dir, const std::vector<std::string>&
         add(r, fmt::format("probe.{}.{}", f.stem().string(), ph[c]), pr[c]);
     }
   }
+  for (const SummaryColumn& e : extra)
+    for (std::size_t r = 0; r < runs.size() && r < e.values.size(); ++r)
+      add(r, e.name, fmt::format("{}", e.values[r]));
   std::string out = "run,replica";
   for (const std::string& k : keys) out += "," + quoted_csv(k);
   out += ",x";
@@ -381,7 +386,8 @@ int sweep_command(const SweepOptions& options) {
   for (const std::string& a : options.set_lists) lists.push_back(parse_set_list(a));
   std::vector<double> declared_x, curve_divisor;
   std::string declared_x_label;
-  std::vector<std::string> curves;
+  std::vector<std::string> curves, plot;
+  std::string plot_label;
   if (!options.series.empty()) {
     const SweepSection series = find_series(load_with_overrides(options), options.series);
     for (const SweepList& l : series.sets) lists.push_back({l.key, l.values});
@@ -389,6 +395,8 @@ int sweep_command(const SweepOptions& options) {
     declared_x_label = series.x_label;
     curves = series.curves;
     curve_divisor = series.curve_divisor;
+    plot = series.plot;
+    plot_label = series.plot_label;
   }
   const std::size_t n = lists.front().values.size();
   for (const SetList& l : lists)
@@ -496,6 +504,7 @@ int sweep_command(const SweepOptions& options) {
   std::vector<std::string> runs, keys;
   std::vector<std::vector<std::string>> values;
   std::vector<double> run_x;
+  std::vector<SummaryColumn> plotted;
   for (const SetList& l : lists) keys.push_back(l.key);
   for (std::size_t r = 0; r < planned.size(); ++r) {
     runs.push_back(planned[r].dir);
@@ -504,7 +513,30 @@ int sweep_command(const SweepOptions& options) {
     values.push_back(std::move(v));
     run_x.push_back(x[r / copies]);
   }
-  write_sweep_summary(out, runs, keys, values, run_x, copies);
+  // The declared plot: one value per run and entry, a summary column each.
+  std::vector<PlotEntry> entries;
+  std::vector<SummaryColumn> extra;
+  for (const std::string& p : plot) {
+    entries.push_back(parse_plot_entry(p));
+    SummaryColumn c{p, {}};
+    for (const std::string& run : runs) c.values.push_back(reduce_thermo(run, entries.back()));
+    if (entries.back().reduce != PlotEntry::Reduce::kLast) extra.push_back(c);
+    std::vector<double> first_replicas;
+    for (std::size_t r = 0; r < runs.size(); r += copies) first_replicas.push_back(c.values[r]);
+    c.values = std::move(first_replicas);
+    plotted.push_back(std::move(c));
+  }
+  write_sweep_summary(out, runs, keys, values, run_x, copies, extra);
+  if (!entries.empty()) {
+    std::vector<std::vector<double>> ys;
+    for (const SummaryColumn& c : plotted) {
+      ys.push_back(c.values);
+      fmt::print("plot {:<32}", c.name);
+      for (const double v : c.values) fmt::print(" {:>10.4g}", v);
+      fmt::print("\n");
+    }
+    write_sweep_plot(out, entries, ys, x, x_label, plot_label);
+  }
   if (panel) {
     std::vector<std::string> frames;
     for (std::size_t r = 0; r < planned.size(); r += copies)
@@ -516,7 +548,7 @@ int sweep_command(const SweepOptions& options) {
     for (std::size_t r = 0; r < planned.size(); r += copies)
       first_replicas.push_back(planned[r].dir);
     for (const CurveDifference& d :
-         write_curve_convergence(out, first_replicas, labels, x, curves, curve_divisor))
+         write_curve_convergence(out, first_replicas, labels, x, curves, curve_divisor, x_label))
       fmt::print("curve {:<24} {:<22} -> {:<22} L2 {:>10.4g}  relative {:>8.4g}\n", d.column,
                  d.from, d.to, d.l2, d.relative_l2);
   }

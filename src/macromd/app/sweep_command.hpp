@@ -52,11 +52,17 @@ std::vector<ConvergenceRow> write_sweep_results(const std::string& dir,
 
 // summary.csv: one row per run (`run`, `replica`, each swept key, `x`), then the last row of
 // every thermo.csv column and of every probe file's columns (`probe.<name>.<column>`).
-// `runs` are the run directories in order, `values[i]` the swept values of run i.
+// `runs` are the run directories in order, `values[i]` the swept values of run i; `extra`
+// columns (one value per run, e.g. a `[[sweep]] plot` entry "min:column") come last.
+struct SummaryColumn {
+  std::string name;
+  std::vector<double> values;
+};
 void write_sweep_summary(const std::string& dir, const std::vector<std::string>& runs,
                          const std::vector<std::string>& keys,
                          const std::vector<std::vector<std::string>>& values,
-                         const std::vector<double>& x, int copies);
+                         const std::vector<double>& x, int copies,
+                         const std::vector<SummaryColumn>& extra = {});
 
 int sweep_command(const SweepOptions& options);
 

@@ -69,13 +69,19 @@ std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
                                                      const std::vector<std::string>& labels,
                                                      const std::vector<double>& x,
                                                      const std::vector<std::string>& columns,
-                                                     const std::vector<double>& divisor) {
+                                                     const std::vector<double>& divisor,
+                                                     const std::string& x_label) {
   std::vector<CurveDifference> rows;
   LinePlot plot;
   plot.title = "thermo curves of the sweep's runs (each divided by its divisor)";
   plot.x_label = "time (tau)";
   plot.y_label = columns.size() == 1 ? columns.front() : "value";
   std::string csv = "from,to,x,column,samples,l2,relative_l2\n";
+  LinePlot differences;
+  differences.title = "curve difference to the previous run (relative L2)";
+  differences.x_label = x_label;
+  differences.y_label = "relative L2 difference";
+  differences.log_y = true;
   for (const std::string& column : columns) {
     std::vector<Curve> curves;
     for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -83,6 +89,7 @@ std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
       plot.series.push_back({columns.size() == 1 ? labels[r] : labels[r] + " " + column,
                              curves.back().t, curves.back().y});
     }
+    PlotSeries relative{column, {}, {}};
     for (std::size_t r = 1; r < runs.size(); ++r) {
       double sum = 0.0, norm = 0.0;
       std::size_t n = 0;
@@ -104,10 +111,14 @@ std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
       csv += fmt::format("{},{},{},{},{},{},{}\n", quoted(d.from), quoted(d.to), d.x, d.column,
                          d.samples, d.l2, d.relative_l2);
       rows.push_back(d);
+      relative.x.push_back(d.x);
+      relative.y.push_back(d.relative_l2);
     }
+    differences.series.push_back(std::move(relative));
   }
   write_file_atomically((fs::path(dir) / "curves.csv").string(), csv);
   write_line_plot(plot, (fs::path(dir) / "curves.png").string());
+  write_line_plot(differences, (fs::path(dir) / "curves_l2.png").string());
   return rows;
 }
 

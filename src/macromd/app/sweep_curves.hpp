@@ -6,7 +6,8 @@
 // cover):
 //   l2 = sqrt(mean_t (a(t) - b(t))^2),   relative_l2 = l2 / sqrt(mean_t b(t)^2).
 // Writes DIR/curves.csv (`from,to,x,column,samples,l2,relative_l2`) and DIR/curves.png (every
-// run's scaled curve against time, one plot line per run and column).
+// run's scaled curve against time, one plot line per run and column) and DIR/curves_l2.png
+// (relative_l2 of each column against the later run's x, on a log axis).
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
                                                      const std::vector<std::string>& labels,
                                                      const std::vector<double>& x,
                                                      const std::vector<std::string>& columns,
-                                                     const std::vector<double>& divisor);
+                                                     const std::vector<double>& divisor,
+                                                     const std::string& x_label = "x");
 
 }  // namespace macromd

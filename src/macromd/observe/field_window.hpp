@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "macromd/observe/overlays.hpp"
+
 namespace macromd {
 
 // Which groups of columns a field output writes; `fields = [...]` in the scenario.
@@ -95,6 +97,7 @@ struct FieldWindow {
   std::int64_t min_samples = 0;
   FieldGrid grid;
   FieldTable table;
+  Overlays overlays;  // walls and outlines at the window's last step, for the maps
 };
 
 }  // namespace macromd

@@ -12,6 +12,7 @@
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
 #include "macromd/render/colormap.hpp"
+#include "macromd/render/overlay_drawing.hpp"
 
 namespace macromd {
 namespace {
@@ -79,6 +80,10 @@ FieldPlane field_plane(const FieldWindow& w, const std::string& field,
     p.lo[a] = g.lo[p.axes[a]];
     p.hi[a] = g.hi[p.axes[a]];
   }
+  for (const WallMark& wall : w.overlays.walls)
+    for (int a = 0; a < 2; ++a)
+      if (wall.axis == p.axes[a]) p.overlays.walls.push_back({a, wall.position, wall.side});
+  if (g.dimension == 2) p.overlays.outlines = w.overlays.outlines;
   const std::string names[3] = {"velocity_x", "velocity_y", "velocity_z"};
   const std::vector<double>* vel[3] = {column(w, names[0]), column(w, names[1]),
                                        g.dimension == 3 ? column(w, names[2]) : nullptr};
@@ -167,6 +172,19 @@ std::string render_field_map(const FieldPlane& p, const std::string& title,
       cairo_rectangle(cr, x0 + col * cw, y0 + map_h - (row + 1) * ch, cw + 0.5, ch + 0.5);
       cairo_fill(cr);
     }
+  if (!p.overlays.empty()) {
+    OverlayCanvas canvas;
+    canvas.to_pixel = [&](double u, double v) {
+      return std::array<double, 2>{x0 + (u - p.lo[0]) * scale, y0 + map_h - (v - p.lo[1]) * scale};
+    };
+    canvas.view = {p.lo[0], p.lo[1], p.hi[0], p.hi[1]};
+    canvas.clip = {x0, y0, map_w, map_h};
+    canvas.line_width = std::max(1.5, font / 8.0);
+    for (const WallMark& wall : p.overlays.walls)
+      draw_wall_line(cr, canvas, wall.axis == 0 ? 1.0 : 0.0, wall.axis == 1 ? 1.0 : 0.0,
+                     wall.position, wall.side);
+    for (const Outline& outline : p.overlays.outlines) draw_outline(cr, canvas, outline);
+  }
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.0);
   cairo_rectangle(cr, x0, y0, map_w, map_h);

@@ -35,6 +35,8 @@ struct FieldPlane {
   std::array<int, 2> axes{0, 1};  // box axes along the picture's x and y
   std::array<double, 2> lo{}, hi{};
   std::vector<double> value, u, v;  // u, v empty without velocity
+  // The window's walls (axis 0 or 1: the picture's x or y) and outlines (2D) in the plane.
+  Overlays overlays;
 };
 
 // The plane of `field` (a column name, or "speed" = |velocity|) of a window.

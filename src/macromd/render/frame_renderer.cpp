@@ -11,6 +11,7 @@
 
 #include "macromd/core/error.hpp"
 #include "macromd/io/atomic_file.hpp"
+#include "macromd/render/overlay_drawing.hpp"
 
 namespace macromd {
 namespace {
@@ -547,6 +548,29 @@ void annotate(cairo_surface_t* surface, const FrameLayout& layout, const Metrics
   cairo_surface_flush(surface);
 }
 
+// The walls, seen edge-on when their normal lies in the image plane (always in 2D), and the
+// outlines (2D), over the particles inside the plot.
+void draw_frame_overlays(cairo_surface_t* surface, const FrameLayout& layout, const FrameInput& f,
+                         const RenderSettings& s) {
+  cairo_t* cr = cairo_create(surface);
+  OverlayCanvas canvas;
+  canvas.to_pixel = [&layout](double u, double v) { return layout.to_pixel(u, v); };
+  canvas.view = layout.view;
+  canvas.clip = {layout.plot.x, layout.plot.y, layout.plot.width, layout.plot.height};
+  canvas.line_width = std::max(1.5, std::min(s.width, s.height) / 300.0);
+  const Projection identity;
+  const Projection& pr = f.dimension == 2 ? identity : s.projection;
+  for (const WallMark& w : f.overlays->walls) {
+    if (std::abs(pr.toward_viewer[static_cast<std::size_t>(w.axis)]) > 1e-9) continue;
+    draw_wall_line(cr, canvas, pr.right[static_cast<std::size_t>(w.axis)],
+                   pr.up[static_cast<std::size_t>(w.axis)], w.position, w.side);
+  }
+  if (f.dimension == 2)
+    for (const Outline& o : f.overlays->outlines) draw_outline(cr, canvas, o);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+}
+
 // A 3D particle ready to be drawn.
 struct Item {
   std::uint64_t key;   // as in collect_visible
@@ -784,6 +808,7 @@ const FrameLayout& FrameRenderer::render(const FrameInput& f) {
     }
   }
   cairo_surface_mark_dirty(surface);
+  if (f.overlays != nullptr && !f.overlays->empty()) draw_frame_overlays(surface, layout, f, s);
   annotate(surface, layout, metrics);
   layout_ = std::move(layout);
   return layout_;

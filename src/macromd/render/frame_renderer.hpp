@@ -31,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "macromd/observe/overlays.hpp"
 #include "macromd/render/colormap.hpp"
 
 namespace macromd {
@@ -80,6 +81,9 @@ struct FrameInput {
   std::span<const ParticleStyle> style;      // per particle; empty: all free
   std::array<double, 3> box_lo{}, box_hi{};  // fitted when no view is set
   std::string title;                         // the line above the picture; empty: none
+  // Analytic walls (lines across the picture where their plane is seen edge-on) and outlines
+  // (2D) drawn over the particles; nullptr: none.
+  const Overlays* overlays = nullptr;
 };
 
 struct RenderSettings {

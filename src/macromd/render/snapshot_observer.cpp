@@ -234,6 +234,10 @@ void SnapshotObserver<D>::observe(const System<D>& system, const StepInfo<D>& in
   }
   frame.title = frame_title(settings_.title.empty() ? scenario_name_ : settings_.title, system.step,
                             system.time, settings_.time_unit_si);
+  // Walls only: tools are drawn as their particles.
+  Overlays overlays;
+  for (const Wall& w : system.walls) overlays.walls.push_back({w.axis, w.position, w.side});
+  frame.overlays = &overlays;
   renderer_.render(frame);
 
   const std::filesystem::path dir = frames_directory();

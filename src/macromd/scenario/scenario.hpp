@@ -242,6 +242,10 @@ struct SweepSection {
   // whose width grows with the system); empty divisor: 1.
   std::vector<std::string> curves;
   std::vector<double> curve_divisor;
+  // One value per run from its thermo.csv ("column" its last value, "min:column" /
+  // "max:column" its extremes), drawn against x in plot.png and added to summary.csv.
+  std::vector<std::string> plot;
+  std::string plot_label;  // the plot's y axis; empty: the entry
   Origin origin;
 };
 

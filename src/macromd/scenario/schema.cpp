@@ -284,6 +284,7 @@ std::vector<SectionSpec> make_schema() {
     key("slice_axis", "\"x\", \"y\" or \"z\"", "", "\"z\"", "3D only: maps show the layer of cells normal to this axis ...").passed_on_to(kFieldSettings),
     key("slice_position", "number", "", "box centre", "3D only: ... that holds this coordinate, sigma").passed_on_to(kFieldSettings),
     key("range", "[min, max], min < max", "", "each map's own min and max", "the values at the colour bar's ends, the same for every window and field drawn").passed_on_to(kFieldSettings),
+    key("outline", "array of body names", "", "[]", "2D only: bodies drawn as outlines (the convex hull of their particles) over the maps; tools are always outlined, walls always drawn").passed_on_to(kFieldSettings),
    }},
   {.path = "output.profile", .singular = "profile", .plural = "profiles", .array = true, .default_names = false,
    .consumer = kFieldSettings,
@@ -336,6 +337,8 @@ std::vector<SectionSpec> make_schema() {
     key("x_label", "string", "", "the first key", "the plots' axis name"),
     key("curves", "list of strings", "", "[]", "thermo columns compared over time between successive runs"),
     key("curve_divisor", "list of numbers > 0", "", "all 1", "each run's curve divided by its entry"),
+    key("plot", "list of strings", "", "[]", "thermo columns, each as `column` (last value), `min:column` or `max:column` over the run, drawn against x"),
+    key("plot_label", "string", "", "the entry", "the plot's y axis name"),
    }},
   };
   // clang-format on

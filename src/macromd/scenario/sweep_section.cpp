@@ -73,6 +73,17 @@ std::vector<SweepSection> read_sweep_sections(const TableReader& root) {
       t.check(d > 0.0, "curve_divisor", fmt::format("must be > 0, got {}", d));
     s.curves = t.strings("curves").value_or(std::vector<std::string>{});
     s.x_label = t.string("x_label").value_or("");
+    s.plot = t.strings("plot").value_or(std::vector<std::string>{});
+    for (const std::string& entry : s.plot) {
+      const std::size_t colon = entry.find(':');
+      const std::string prefix = colon == std::string::npos ? "" : entry.substr(0, colon);
+      t.check(colon == std::string::npos || prefix == "min" || prefix == "max", "plot",
+              fmt::format("'{}': the prefix must be min: or max:", entry),
+              "\"body.projectile.com_y\", \"min:body.projectile.com_y\"");
+      t.check(!entry.empty() && entry.back() != ':', "plot",
+              fmt::format("'{}' names no column", entry));
+    }
+    s.plot_label = t.string("plot_label").value_or("");
     s.origin = t.origin();
     out.push_back(std::move(s));
   }
