@@ -12,17 +12,36 @@
 namespace macromd::testing {
 namespace {
 
-// Centre of mass height of the whole parachute (cloth mass 1, load mass 5).
+constexpr double kLoadMass = 0.5;  // examples/fig10-parachute.toml, species "load"
+
+// Centre of mass height of the whole parachute (cloth mass 1, load kLoadMass).
 double centre_of_mass_height(const XyzFrame& frame) {
   const XyzColumn* species = frame.find("type_name");
   const XyzColumn* pos = frame.find("pos");
   double m_sum = 0.0, my = 0.0;
   for (std::size_t i = 0; i < frame.n; ++i) {
-    const double m = species->text[i] == "load" ? 5.0 : 1.0;
+    const double m = species->text[i] == "load" ? kLoadMass : 1.0;
     m_sum += m;
     my += m * pos->real[3 * i + 1];
   }
   return my / m_sum;
+}
+
+// The canopy's extent: its width, and its height above its lowest particle (the rim).
+struct CanopyShape {
+  double width = 0.0, height = 0.0;
+};
+CanopyShape canopy_shape(const XyzFrame& frame) {
+  const XyzColumn* group = frame.find("group");
+  const XyzColumn* pos = frame.find("pos");
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (std::size_t i = 0; i < frame.n; ++i)
+    if (group->text[i] == "canopy")
+      for (int k = 0; k < 2; ++k) {
+        lo[k] = std::min(lo[k], pos->real[3 * i + k]);
+        hi[k] = std::max(hi[k], pos->real[3 * i + k]);
+      }
+  return {hi[0] - lo[0], hi[1] - lo[1]};
 }
 
 // Drag acts on the canopy only: in steady fall M g = gamma N_canopy v.
@@ -36,7 +55,7 @@ TEST(Fig10Parachute, FallsAtTheTerminalVelocityTheDragSets) {
     canopy += first.find("group")->text[i] == "canopy";
     (first.find("type_name")->text[i] == "load" ? load : cloth) += 1;
   }
-  const double mass = static_cast<double>(cloth) + 5.0 * static_cast<double>(load);
+  const double mass = static_cast<double>(cloth) + kLoadMass * static_cast<double>(load);
   const double terminal = mass * 0.1 / (5.0 * static_cast<double>(canopy));
   // Mean velocity over the last 50 tau (10 000 steps, 10 frames).
   const double fall = centre_of_mass_height(run.frames[20]) - centre_of_mass_height(run.frames[30]);
@@ -46,6 +65,34 @@ TEST(Fig10Parachute, FallsAtTheTerminalVelocityTheDragSets) {
   EXPECT_NEAR(velocity, terminal, 0.03 * terminal);
   // Without drag the same parachute falls freely: after 150 tau it would be 1125 sigma lower.
   EXPECT_LT(centre_of_mass_height(run.frames[0]) - centre_of_mass_height(run.frames[30]), 80.0);
+  // The light load keeps the canopy open: a dome at least 3/4 of its first width (28 sigma),
+  // not taller than it is wide (a load of mass 5 made it a bell 19 wide and 25 tall).
+  const CanopyShape before = canopy_shape(run.frames.front());
+  const CanopyShape after = canopy_shape(run.frames.back());
+  std::printf("canopy width %.1f -> %.1f, height above its rim %.1f -> %.1f sigma\n", before.width,
+              after.width, before.height, after.height);
+  EXPECT_GT(after.width, 0.75 * before.width);
+  EXPECT_LT(after.height, after.width);
+}
+
+// The paper's version, without air: every particle falls with g, no spring is stretched, and
+// the canopy keeps its shape (to 1 %) while the whole has fallen g t^2 / 2.
+TEST(Fig10Parachute, WithoutAirItFallsFreelyAndKeepsItsShape) {
+  TempDir tmp;
+  const ExampleRun run =
+      run_example("fig10-parachute",
+                  "--set drag.0.gamma=0 --set stage.fall.steps=4000 "
+                  "--set output.image.0.every=100000 --set output.image.0.movie=false",
+                  tmp.path() / "run");
+  ASSERT_EQ(run.frames.size(), 5u);
+  const double t = 4000 * 0.005;
+  const double fall =
+      centre_of_mass_height(run.frames.front()) - centre_of_mass_height(run.frames.back());
+  EXPECT_NEAR(fall, 0.5 * 0.1 * t * t, 1e-6 * fall);
+  const CanopyShape before = canopy_shape(run.frames.front());
+  const CanopyShape after = canopy_shape(run.frames.back());
+  EXPECT_NEAR(after.width, before.width, 0.01 * before.width);
+  EXPECT_NEAR(after.height, before.height, 0.01 * before.height);
 }
 
 // Clusters of the strip's particles: joined when closer than 1.5 sigma.
