@@ -1,5 +1,5 @@
-// The impact examples at their own sizes: penetration against the slab's temperature (Fig. 4)
-// and the squeeze at tool velocities v, 2v, 4v (Fig. 5, which is Fig. 2's set-up).
+// The squeeze at tool velocities v, 2v, 4v (Fig. 5, which is Fig. 2's set-up) at its own size.
+// (Fig. 4's penetration against temperature: fig4_depth_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,31 +10,6 @@
 
 namespace macromd::testing {
 namespace {
-
-ExampleRun run_at_temperature(const TempDir& tmp, double t) {
-  return run_example("fig4-penetration-temperature",
-                     fmt::format("--set body.slab.temperature={0} "
-                                 "--set stage.settle.thermostat.temperature={0}",
-                                 t),
-                     tmp.path() / fmt::format("T{}", t));
-}
-
-// The slab's top face is at y = 40. Cold, it is only dented; near melting it lets the
-// projectile in.
-TEST(Fig4PenetrationTemperature, HotterSlabLetsTheProjectileInDeeper) {
-  TempDir tmp;
-  const ExampleRun cold = run_at_temperature(tmp, 0.001);
-  const ExampleRun hot = run_at_temperature(tmp, 0.42);
-  ASSERT_EQ(cold.frames.size(), 2u);
-  ASSERT_EQ(hot.frames.size(), 2u);
-  const double cold_y = group_mean(cold.frames.back(), "projectile", "pos", 1);
-  const double hot_y = group_mean(hot.frames.back(), "projectile", "pos", 1);
-  std::printf("projectile centre at the end: T = 0.001: y = %.2f; T = 0.42: y = %.2f\n", cold_y,
-              hot_y);
-  EXPECT_GT(cold_y, 40.0 - 5.0);  // only a dent: it is stopped within its radius (5)
-  EXPECT_LT(hot_y, 40.0 - 7.0);   // in deeper than its radius
-  EXPECT_LT(hot_y, cold_y - 5.0);
-}
 
 // All three runs take the tool 20 sigma deep; the faster it goes, the more work it takes.
 TEST(Fig5ToolVelocity, SameDepthCostsMoreWorkAtHigherToolSpeed) {

@@ -19,6 +19,8 @@ double interior_order(const TempDir& tmp, double t) {
       "fig4-penetration-temperature",
       fmt::format("--set box.hi=[40.32,60] --set body.base.shape.hi=[40.32,3] "
                   "--set body.slab.shape.hi=[40.32,20] --set body.projectile.shape.radius=2 "
+                  "--set body.bed.shape.hi=[40.32,4.5] --set body.slab.shape.lo=[0,4.5] "
+                  "--set body.bed.temperature={0} "
                   "--set body.projectile.shape.center=[20.16,50] "
                   "--set body.projectile.velocity=[0,0] --set body.slab.temperature={0} "
                   "--set stage.settle.thermostat.temperature={0} --set stage.settle.steps=12000 "
