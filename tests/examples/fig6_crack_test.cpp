@@ -55,6 +55,38 @@ TEST(Fig6Crack, SlabCracksUnderTheToolAndNowhereElse) {
       100 * centre_fraction, centre, 100 * far_fraction, far);
   EXPECT_GT(centre_fraction, 0.04);
   EXPECT_LT(far_fraction, 0.01);
+  // The damaged region's principal axis and elongation (docs/gallery.md, Fig. 6): the
+  // covariance of the positions of the particles with fewer than 5 neighbours, under the
+  // surface (y 8 ... 45) and within 30 sigma of the tool's axis. The paper's longitudinal crack
+  // would be within 15 degrees of vertical and elongated > 3; this V-shaped damage is not, and
+  // is printed, not asserted.
+  double n = 0.0, mx = 0.0, my = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (const std::size_t i : slab) {
+    double dx = pos->real[3 * i] - 67.2;
+    dx -= length * std::round(dx / length);
+    const double y = pos->real[3 * i + 1];
+    if (coordination[i] >= 5 || y < 8.0 || y > 45.0 || std::abs(dx) > 30.0) continue;
+    n += 1.0;
+    mx += dx;
+    my += y;
+    sxx += dx * dx;
+    syy += y * y;
+    sxy += dx * y;
+  }
+  ASSERT_GT(n, 2.0);
+  mx /= n;
+  my /= n;
+  sxx = sxx / n - mx * mx;
+  syy = syy / n - my * my;
+  sxy = sxy / n - mx * my;
+  const double mean = 0.5 * (sxx + syy), half = std::hypot(0.5 * (sxx - syy), sxy);
+  const double major = mean + half, minor = std::max(mean - half, 1e-12);
+  // The major axis' angle from the vertical (the tool's motion), 0 ... 90 degrees.
+  const double angle = std::abs(0.5 * std::atan2(2.0 * sxy, syy - sxx)) * 180.0 / std::acos(-1.0);
+  std::printf(
+      "damaged region: %.0f particles, principal axis %.1f degrees from the tool's "
+      "motion, elongation %.2f\n",
+      n, angle, std::sqrt(major / minor));
   // The pictures are coloured by the damage the engine tracked.
   EXPECT_TRUE(std::filesystem::exists(run.dir + "/images/frame_000002500.png"));
 }

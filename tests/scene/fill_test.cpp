@@ -125,6 +125,28 @@ TEST(Fill, SpacingIsTheNearestNeighbourDistanceForEveryLattice) {
   }
 }
 
+// rows = "y" turns the hex lattice by 90 degrees: the same spacing and density, and the
+// close-packed rows run along y (a particle's nearest neighbours straight above and below it,
+// none straight beside it).
+TEST(Fill, HexRowsAlongYTurnTheLatticeByNinetyDegrees) {
+  const double spacing = 1.12;
+  LatticeSpec l = lattice_spec("hex");
+  l.spacing = spacing;
+  l.rows = "y";
+  const Block<2> rect({{0.0, 0.0}}, {{20 * spacing * std::sqrt(3.0), 30 * spacing}});
+  const auto p = fill_shape<2>(rect, l, cube<2>(-100, 100), 1, 0);
+  EXPECT_EQ(p.size(), 2u * 20u * 30u);  // two per cell of a sqrt3 by a
+  EXPECT_NEAR(min_pair_distance(p), spacing, 1e-12);
+  const auto has_neighbour = [&](const Vec<2>& at) {
+    for (const Vec<2>& q : p)
+      if (norm(q - at) < 1e-9) return true;
+    return false;
+  };
+  const Vec<2> centre = p[p.size() / 2];
+  EXPECT_TRUE(has_neighbour(centre + Vec<2>{{0.0, spacing}}));
+  EXPECT_FALSE(has_neighbour(centre + Vec<2>{{spacing, 0.0}}));
+}
+
 TEST(Fill, LatticeOriginDefaultsToTheShapesLowerCornerAndCanBeGiven) {
   LatticeSpec l = lattice_spec("square");
   l.spacing = 1.0;

@@ -55,6 +55,7 @@ const Names kRoles = schema_choices("body", "role");
 const Names kShapeTypes = schema_choices("body.shape", "type");
 const Names kShapeKeys = schema_keys("body.shape");
 const Names kLatticeTypes = schema_choices("body.lattice", "type");
+const Names kLatticeRows = schema_choices("body.lattice", "rows");
 const Names kLatticeKeys = schema_keys("body.lattice");
 const Names kImportFormats = schema_choices("body.import", "format");
 const Names kImportKeys = schema_keys("body.import");
@@ -571,6 +572,10 @@ class Validator {
       lattice.min_distance = positive(r, "min_distance", lattice.min_distance);
     }
     lattice.origin_point = r.vector("origin", dim()).value_or(std::vector<double>{});
+    if (r.has("rows")) {
+      if (type != "hex") r.fail_key("rows", "only a hex lattice has rows");
+      lattice.rows = *r.choice("rows", kLatticeRows, "row direction");
+    }
     lattice.origin = r.origin();
     return lattice;
   }

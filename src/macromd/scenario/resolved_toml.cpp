@@ -52,6 +52,7 @@ std::string lattice_text(const LatticeSpec& lattice) {
   if (!lattice.origin_point.empty()) {
     out += fmt::format(", origin = {}", toml_floats(lattice.origin_point));
   }
+  if (lattice.rows != "x") out += fmt::format(", rows = {}", toml_string(lattice.rows));
   return out + " }";
 }
 

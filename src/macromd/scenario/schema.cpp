@@ -147,6 +147,7 @@ std::vector<SectionSpec> make_schema() {
     key("count", "integer", "> 0", "—", "number of particles wanted in the shape"),
     key("min_distance", "number", "> 0", "0.8", "`random` only: closest allowed pair, sigma"),
     key("origin", "vector", "", "the shape's lower corner", "a lattice point, sigma"),
+    key("rows", "\"x\" or \"y\"", "", "\"x\"", "`hex` only: the close-packed rows run along x, or along y (the lattice turned by 90 degrees; its unit cell is then a sqrt3 along x, a along y)").one_of({"x", "y"}),
    }},
   {.path = "body.import", .singular = "import", .plural = "", .array = false, .default_names = false,
    .consumer = "setup/build_model (io/lammps_data, io/extxyz)",

@@ -79,6 +79,7 @@ std::vector<Vec<D>> fill_crystal(const Shape<D>& shape, const LatticeSpec& spec,
                        spec.origin.of("count"), "use spacing or density for an unbounded shape");
     lattice = Lattice<D>::with_density(kind, static_cast<double>(*spec.count) / volume);
   }
+  lattice.rows_along_y = spec.rows == "y";
   if (is_empty(region)) return {};
   require_bounded(region, spec);
 

@@ -70,7 +70,7 @@ template <int D>
 Vec<D> Lattice<D>::cell() const {
   Vec<D> c;
   for (int d = 0; d < D; ++d) c[d] = a;
-  if (kind == LatticeKind::kHex) c[1] = a * std::sqrt(3.0);
+  if (kind == LatticeKind::kHex) c[rows_along_y ? 0 : 1] = a * std::sqrt(3.0);
   return c;
 }
 

@@ -19,7 +19,10 @@ enum class LatticeKind { kSquare, kHex, kSimpleCubic, kBcc, kFcc };
 template <int D>
 struct Lattice {
   LatticeKind kind = D == 2 ? LatticeKind::kHex : LatticeKind::kFcc;
-  double a = 1.0;  // lattice constant (the x edge of the unit cell)
+  double a = 1.0;  // lattice constant (the x edge of the unit cell; the y edge with rows_along_y)
+  // Hex only: the close-packed rows run along y (the lattice turned by 90 degrees: its
+  // cleavage planes at 90 and +-30 degrees instead of 0 and +-60).
+  bool rows_along_y = false;
 
   // The lattice of `kind` whose number density is `density`; throws InputError if the kind
   // does not exist in D dimensions or the density is not positive.

@@ -31,6 +31,7 @@ struct LatticeSpec {
   std::optional<std::int64_t> count;  // number of particles wanted in the shape
   double min_distance = 0.8;          // random only: closest allowed pair
   std::vector<double> origin_point;   // lattice origin; default: the shape's lower corner
+  std::string rows = "x";             // hex only: the close-packed rows along x or along y
   Origin origin;
 };
 
