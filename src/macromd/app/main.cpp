@@ -11,6 +11,7 @@
 #include "macromd/app/keys_command.hpp"
 #include "macromd/app/stop_signals.hpp"
 #include "macromd/app/sweep_command.hpp"
+#include "macromd/app/thread_policy.hpp"
 #include "macromd/app/view/view_command.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/engine/simulation.hpp"
@@ -46,6 +47,7 @@ int run_demo(int cells, std::int64_t steps, std::int64_t interval) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  apply_thread_policy(argv);  // may execute macromd again, with OMP_WAIT_POLICY=PASSIVE
   ignore_file_size_signal();  // a file-size limit becomes a write error naming the file
   CLI::App app{"macromd: macro-scale molecular dynamics with quasi-particles"};
   app.set_version_flag("--version", fmt::format("macromd {} ({})", kVersion, kGitCommit));
@@ -84,6 +86,20 @@ int main(int argc, char** argv) {
                     "(a folder of yours is never deleted)");
   run_cmd->add_flag("--quiet", run.quiet, "print nothing but errors");
   init_cmd->add_option("--out", init_out, "output file (.extxyz)")->required();
+
+  ResumeOptions resume;
+  resume.command_line = command_line;
+  CLI::App* resume_cmd = app.add_subcommand(
+      "resume", "continue a stopped or killed run from its newest valid checkpoint");
+  resume_cmd->add_option("run_dir", resume.run_dir, "run directory written by macromd run")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  resume_cmd->add_option("--threads", resume.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  resume_cmd->add_option("--max-memory", resume.max_memory,
+                         "memory the run may use, e.g. 8G (default: MemAvailable or the cgroup "
+                         "limit)");
+  resume_cmd->add_flag("--quiet", resume.quiet, "print nothing but errors");
 
   CommonOptions units;
   std::vector<double> unit_sizes;
@@ -195,6 +211,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (*run_cmd) return run_command(run);
+    if (*resume_cmd) return resume_command(resume);
     if (*check_cmd) return check_command(check);
     if (*init_cmd) return init_command(init, init_out);
     if (*units_cmd) return units_command(units, unit_sizes);

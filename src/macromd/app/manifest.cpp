@@ -25,6 +25,7 @@ std::string manifest_json(const Manifest& m) {
       {"dimension", m.dimension},
       {"seed", m.seed},
       {"threads", m.threads},
+      {"omp_wait_policy", m.omp_wait_policy},
       {"host", m.host},
       {"start_time", m.start_time},
       {"end_time", m.end_time},
@@ -40,6 +41,8 @@ std::string manifest_json(const Manifest& m) {
       {"exit_status", m.exit_status},
       {"thermo", {{"norm", m.thermo_norm}, {"com", m.thermo_com}}},
   };
+  if (m.resumed_at_step)
+    j["resumed"] = {{"step", *m.resumed_at_step}, {"checkpoint", m.resumed_from}};
   if (m.units) {
     // Every unit in SI, so that a reader converts any reduced column without macromd.
     const UnitSystem& u = *m.units;

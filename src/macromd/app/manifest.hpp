@@ -18,6 +18,7 @@ struct Manifest {
   int dimension = 2;
   std::uint64_t seed = 0;
   int threads = 1;
+  std::string omp_wait_policy;  // as the run's threads wait (app/thread_policy.hpp)
   std::string host;
   std::string start_time;  // ISO 8601, UTC
   std::string end_time;
@@ -38,6 +39,10 @@ struct Manifest {
   // Wall-clock seconds per phase of the step (engine/phase_timers.hpp), written as "timings"
   // when the run has ended.
   std::vector<std::pair<std::string, double>> timings;
+  // A resumed run (`macromd resume`): the step and checkpoint it continued from, written as
+  // "resumed"; steps counts the whole run, wall_seconds and atom_steps_per_second this process.
+  std::optional<std::int64_t> resumed_at_step;
+  std::string resumed_from;
 };
 
 [[nodiscard]] std::string manifest_json(const Manifest& m);
