@@ -272,7 +272,8 @@ TEST_F(ResumeFixture, CheckpointsByWallTimeChangeNothing) {
 
 // 3D: an fcc block pressed by a tool, with trajectories, a field and a probe.
 TEST_F(ResumeFixture, ThreeDimensionalBlockUnderATool) {
-  const Case c{"block3d", write_scenario(R"([simulation]
+  const Case c{"block3d",
+               write_scenario(R"([simulation]
 name = "block3d"
 dimension = 3
 seed = 5
@@ -323,7 +324,9 @@ every = 5
 samples = 2
 points = [[5, 5, 3]]
 radius = 2.0
-)").string(), ""};
+)")
+                   .string(),
+               ""};
   expect_resumes_from_every_checkpoint(c, reference(c), dir_.path(), 70);
 }
 
@@ -390,21 +393,30 @@ TEST_F(ResumeFixture, SigtermAndSigintWriteACheckpointThatResumesExactly) {
 }
 
 // Really killed (SIGKILL: no handler runs) at 20 random moments after its first checkpoint,
-// and resumed each time: every output byte-identical to the uninterrupted run's.
+// and resumed each time: every output byte-identical to the uninterrupted run's. A moment is a
+// random point of the run's progress (its thermo rows) plus a random delay under a
+// millisecond, so that the kill falls inside the run however fast the machine is.
 TEST_F(ResumeFixture, TwentyRunsKilledAtRandomMomentsResumeExactly) {
   const Case c{"killed", write_scenario(long_everything()).string(),
                "--set output.checkpoint.every=100"};
   const fs::path ref = reference(c);
   std::mt19937 random(20261217);
-  std::uniform_int_distribution<int> pause_ms(0, 600);
+  // 2000 steps, a thermo row every 10: lines 14 ... 160 lie after the first checkpoint (step
+  // 100) and well before the end.
+  std::uniform_int_distribution<std::size_t> rows(14, 160);
+  std::uniform_int_distribution<int> pause_us(0, 1000);
   for (int run = 0; run < 20; ++run) {
     const fs::path out = dir_.path() / fmt::format("killed-{}", run);
     const fs::path log = dir_.path() / "log.txt";
     const pid_t pid = start({"run", "--quiet", c.scenario, "--out", out.string(), "--set",
                              "output.checkpoint.every=100"},
                             log);
-    ASSERT_TRUE(wait_for([&] { return !checkpoints_of(out).empty(); })) << slurp(log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms(random)));
+    const std::size_t at = rows(random);
+    ASSERT_TRUE(wait_for([&] {
+      const std::string thermo = slurp(out / "thermo.csv.part");
+      return static_cast<std::size_t>(std::count(thermo.begin(), thermo.end(), '\n')) >= at;
+    })) << slurp(log);
+    std::this_thread::sleep_for(std::chrono::microseconds(pause_us(random)));
     kill(pid, SIGKILL);
     int raw = 0;
     waitpid(pid, &raw, 0);
