@@ -211,7 +211,8 @@ std::string lammps_input(const System<D>& system, const EngineSettings& settings
     coeffs.clear();
     for (int a = 0; a < pairs.size(); ++a)
       for (int b = a; b < pairs.size(); ++b)
-        coeffs += fmt::format("pair_coeff {} {} {}\n", a + 1, b + 1, lammps_pair_coeff(pairs(a, b)));
+        coeffs +=
+            fmt::format("pair_coeff {} {} {}\n", a + 1, b + 1, lammps_pair_coeff(pairs(a, b)));
   }
 
   std::string in;

@@ -204,8 +204,9 @@ TEST(BondForce, BondedPartnersAreExcludedWhateverTheirPairPotential) {
   // Morse between the partners, and the list leaves the pair out: only the spring acts.
   System<2> s = open_system<2>(20.0);
   s.pairs.set(0, 1,
-              resolve_pair("morse", std::vector<std::pair<std::string, double>>{
-                                        {"d0", 2.0}, {"alpha", 3.0}, {"r0", 1.0}, {"cutoff", 2.5}},
+              resolve_pair("morse",
+                           std::vector<std::pair<std::string, double>>{
+                               {"d0", 2.0}, {"alpha", 3.0}, {"r0", 1.0}, {"cutoff", 2.5}},
                            s.pairs(0, 1), 2.5, false));
   s.particles.add({{5.0, 5.0}}, {}, 0, 1);
   s.particles.add({{5.9, 5.0}}, {}, 1, 2);

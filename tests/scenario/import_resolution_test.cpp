@@ -1,6 +1,7 @@
-// What a scenario takes from its imported files when it is loaded (io/import_resolution, registered with scenario/parse):
-// the box from a LAMMPS data file or an extended XYZ Lattice, masses from the file or a warning
-// at the Masses line that differs, and which atoms import.types / import.ids select.
+// What a scenario takes from its imported files when it is loaded (io/import_resolution, registered
+// with scenario/parse): the box from a LAMMPS data file or an extended XYZ Lattice, masses from the
+// file or a warning at the Masses line that differs, and which atoms import.types / import.ids
+// select.
 #include "macromd/io/import_resolution.hpp"
 
 #include <gtest/gtest.h>

@@ -80,9 +80,9 @@ void check_lammps_data_columns(const OutputSpec& spec,
 // its name in the schema's `format` choices (scenario/schema.cpp; TrajectoryFormats.* checks
 // that the two lists agree).
 template <int D>
-using WriterMaker = std::unique_ptr<Observer<D>> (*)(const OutputSpec& spec,
-                                                     const std::string& path,
-                                                     const std::vector<TrajectoryQuantity>& columns);
+using WriterMaker =
+    std::unique_ptr<Observer<D>> (*)(const OutputSpec& spec, const std::string& path,
+                                     const std::vector<TrajectoryQuantity>& columns);
 
 struct Format {
   std::string_view name;
@@ -185,9 +185,9 @@ std::string trajectory_file(const OutputSpec& spec) {
         fmt::format("trajectory file '{}' is not a file name inside the run directory", file),
         spec.origin.of("file"), "write a relative path without '..', e.g. \"traj.extxyz\"");
   if (!format.extension.empty() && path.extension() != format.extension)
-    throw InputError(fmt::format("{} trajectory file '{}' must end in {}", format.name, file,
-                                 format.extension),
-                     spec.origin.of("file"), std::string(format.extension_reason));
+    throw InputError(
+        fmt::format("{} trajectory file '{}' must end in {}", format.name, file, format.extension),
+        spec.origin.of("file"), std::string(format.extension_reason));
   return path.lexically_normal().generic_string();
 }
 
