@@ -17,11 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "support/lammps_compare.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-using Columns = std::map<std::string, std::vector<double>>;
+using Columns = macromd::testing_lammps::Columns;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
@@ -30,21 +32,7 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-Columns read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
-  Columns out;
-  while (std::getline(in, line)) {
-    std::stringstream s(line);
-    std::string cell;
-    for (std::size_t k = 0; k < header.size() && std::getline(s, cell, ','); ++k)
-      out[header[k]].push_back(std::stod(cell));
-  }
-  return out;
-}
+using macromd::testing_lammps::read_csv;  // thermo.csv as columns
 
 Columns read_lammps_thermo(const fs::path& log) {
   std::ifstream in(log);
