@@ -219,6 +219,29 @@ TEST(FromLammpsInputs, MixtureBetweenLjWallsWithHybridPairStyleMatchesLammps) {
   fs::remove_all(dir);
 }
 
+// The same mixture between the other walls that have a LAMMPS fix (force/wall_kinds.hpp): a
+// 12/6 floor and a harmonic ceiling, whose cutoff 1.5 reaches the top rows.
+TEST(FromLammpsInputs, MixtureBetweenLj126AndHarmonicWallsMatchesLammps) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_other_walls");
+  std::string input = kMixture;
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"fix 2 all wall/lj93 ylo EDGE 1.0 1.0 2.5",
+                                            "fix 2 all wall/lj126 ylo EDGE 1.0 1.0 2.5"},
+        {"fix 3 all wall/lj93 yhi EDGE 1.5 1.0 2.5",
+         "fix 3 all wall/harmonic yhi EDGE 3.0 1.0 1.5"}}) {
+    const std::size_t at = input.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    input.replace(at, from.size(), to);
+  }
+  std::ofstream(dir / "run.in") << input;
+  std::ofstream(dir / "pairs.in") << kMixturePairs;
+  expect_agreement(dir, 100, 240);
+  const std::string scenario = read_text(dir / "run.toml");
+  for (const char* kind : {"kind = \"lj126\"", "kind = \"harmonic\""})
+    EXPECT_NE(scenario.find(kind), std::string::npos) << kind;
+  fs::remove_all(dir);
+}
+
 TEST(FromLammpsInputs, ToolMovedInLatticeUnitsOnFixedBaseMatchesLammps) {
   const fs::path dir = fresh_dir("macromd_from_lammps_tool");
   std::ofstream(dir / "run.in") << kToolOnBase;

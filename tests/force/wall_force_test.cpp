@@ -1,14 +1,18 @@
-// Lennard-Jones walls: the force is minus the derivative of the energy (central finite
-// differences), the energy is shifted to zero at the cutoff, the wall acts only on its side and
-// its species, the force on the wall balances the forces on the particles, and the virial is
-// r F along the wall's axis.
+// Soft walls, every kind of the registry: the closed forms, the force is minus the derivative of
+// the energy (central finite differences), the energy is shifted to zero at the cutoff, the wall
+// acts only on its side and its species, the force on the wall balances the forces on the
+// particles, and the virial is r F along the wall's axis.
 #include "macromd/force/wall_force.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <string>
+#include <string_view>
 
+#include "macromd/force/wall_kinds.hpp"
 #include "macromd/neighbor/neighbor_list.hpp"
 
 namespace macromd {
@@ -47,13 +51,15 @@ double wall_energy(System<D>& s) {
   return e;
 }
 
-Wall lj_wall(WallKind kind, WallSide side, double position) {
+WallLaw law_of(std::string_view kind) { return find_wall_kind(kind)->law; }
+
+Wall soft_wall(std::string_view kind, WallSide side, double position) {
   Wall w;
   w.name = "w";
   w.axis = 1;
   w.position = position;
   w.side = side;
-  w.kind = kind;
+  w.law = law_of(kind);
   w.epsilon = 1.7;
   w.sigma = 1.3;
   w.cutoff = 3.0;
@@ -62,19 +68,45 @@ Wall lj_wall(WallKind kind, WallSide side, double position) {
 
 TEST(WallTerm, MatchesTheClosedForms) {
   // lj93 at r = sigma: E = eps (2/15 - 1), F = eps (6/5 - 3) / sigma.
-  const WallTerm a = wall_term(WallKind::kLj93, 2.0, 1.5, 1.5);
+  const WallTerm a = law_of("lj93")(2.0, 1.5, 3.0, 1.5);
   EXPECT_DOUBLE_EQ(a.energy, 2.0 * (2.0 / 15.0 - 1.0));
   EXPECT_DOUBLE_EQ(a.force, 2.0 * (1.2 - 3.0) / 1.5);
   // lj104 has its minimum at r = sigma: F = 0, E = 2 pi eps (2/5 - 1).
-  const WallTerm b = wall_term(WallKind::kLj104, 2.0, 1.5, 1.5);
+  const WallTerm b = law_of("lj104")(2.0, 1.5, 3.0, 1.5);
   EXPECT_NEAR(b.force, 0.0, 1e-14);
   EXPECT_DOUBLE_EQ(b.energy, 2.0 * std::numbers::pi * 2.0 * (0.4 - 1.0));
   // lj93's minimum is at r = (2/5)^(1/6) sigma.
-  EXPECT_NEAR(wall_term(WallKind::kLj93, 1.0, 1.0, std::pow(0.4, 1.0 / 6.0)).force, 0.0, 1e-13);
+  EXPECT_NEAR(law_of("lj93")(1.0, 1.0, 2.5, std::pow(0.4, 1.0 / 6.0)).force, 0.0, 1e-13);
+  // lj126 at r = sigma: E = 0, F = 24 eps / sigma; its minimum, -eps, at 2^(1/6) sigma.
+  const WallTerm c = law_of("lj126")(2.0, 1.5, 3.0, 1.5);
+  EXPECT_DOUBLE_EQ(c.energy, 0.0);
+  EXPECT_DOUBLE_EQ(c.force, 24.0 * 2.0 / 1.5);
+  const WallTerm c_min = law_of("lj126")(2.0, 1.5, 3.0, std::pow(2.0, 1.0 / 6.0) * 1.5);
+  EXPECT_NEAR(c_min.force, 0.0, 1e-13);
+  EXPECT_NEAR(c_min.energy, -2.0, 1e-14);
+  // harmonic: E = eps (r - rc)^2, F = 2 eps (rc - r); sigma is not read.
+  const WallTerm d = law_of("harmonic")(2.0, 99.0, 3.0, 1.0);
+  EXPECT_DOUBLE_EQ(d.energy, 8.0);
+  EXPECT_DOUBLE_EQ(d.force, 8.0);
+  EXPECT_DOUBLE_EQ(law_of("harmonic")(2.0, 1.0, 3.0, 3.0).energy, 0.0);
+}
+
+TEST(WallKinds, TheRegistryNamesEachKindOnceAndOnlyReflectingHasNoLaw) {
+  std::set<std::string> names;
+  for (const WallKindSpec& kind : wall_kinds()) {
+    EXPECT_TRUE(names.insert(std::string(kind.name)).second) << kind.name;
+    EXPECT_EQ(kind.reflects(), kind.name == "reflecting") << kind.name;
+    EXPECT_EQ(find_wall_kind(kind.name), &kind);
+    if (!kind.lammps_fix.empty()) EXPECT_EQ(wall_kind_of_lammps_fix(kind.lammps_fix), &kind);
+  }
+  EXPECT_EQ(find_wall_kind("lj1043"), nullptr);
+  EXPECT_TRUE(find_wall_kind("harmonic")->takes("cutoff"));
+  EXPECT_FALSE(find_wall_kind("harmonic")->takes("sigma"));
+  EXPECT_FALSE(find_wall_kind("reflecting")->takes("epsilon"));
 }
 
 template <int D>
-void expect_force_is_minus_energy_gradient(WallKind kind, WallSide side) {
+void expect_force_is_minus_energy_gradient(std::string_view kind, WallSide side) {
   // Wall at y = 5; particles 0.9 to 2.65 from it, on its side (alternating sides for kBoth).
   std::vector<Vec<D>> positions;
   for (int k = 0; k < 6; ++k) {
@@ -84,7 +116,7 @@ void expect_force_is_minus_energy_gradient(WallKind kind, WallSide side) {
     r[1] = 5.0 + (below ? -1.0 : 1.0) * (0.9 + 0.35 * k);
     positions.push_back(r);
   }
-  System<D> s = particles_near<D>(positions, lj_wall(kind, side, 5.0));
+  System<D> s = particles_near<D>(positions, soft_wall(kind, side, 5.0));
   wall_energy(s);
   const auto f = s.particles.f;
   const auto virial = s.particles.virial;
@@ -94,12 +126,12 @@ void expect_force_is_minus_energy_gradient(WallKind kind, WallSide side) {
     sum += f[1][i];
     felt += f[1][i] != 0.0;
     for (int d = 0; d < D; ++d) {
-      const double h = 1e-6;
-      s.particles.x[d][i] += h;
+      const double h = 1e-6, x0 = s.particles.x[d][i];
+      s.particles.x[d][i] = x0 + h;
       const double up = wall_energy(s);
-      s.particles.x[d][i] -= 2 * h;
+      s.particles.x[d][i] = x0 - h;
       const double down = wall_energy(s);
-      s.particles.x[d][i] += h;
+      s.particles.x[d][i] = x0;  // exactly: x0 + h - 2h + h need not be x0
       const double numeric = -(up - down) / (2 * h);
       EXPECT_NEAR(f[d][i], numeric, 1e-6 * std::max(1.0, std::abs(numeric)))
           << "particle " << i << " axis " << d;
@@ -113,22 +145,23 @@ void expect_force_is_minus_energy_gradient(WallKind kind, WallSide side) {
   EXPECT_DOUBLE_EQ(s.walls[0].force, -sum) << "the wall feels minus what it exerts";
 }
 
-TEST(WallForce, Lj93ForceIsMinusEnergyGradient3D) {
-  expect_force_is_minus_energy_gradient<3>(WallKind::kLj93, WallSide::kLo);
-  expect_force_is_minus_energy_gradient<3>(WallKind::kLj93, WallSide::kHi);
-  expect_force_is_minus_energy_gradient<3>(WallKind::kLj93, WallSide::kBoth);
-}
-
-TEST(WallForce, Lj104ForceIsMinusEnergyGradient2D) {
-  expect_force_is_minus_energy_gradient<2>(WallKind::kLj104, WallSide::kLo);
-  expect_force_is_minus_energy_gradient<2>(WallKind::kLj104, WallSide::kHi);
-  expect_force_is_minus_energy_gradient<2>(WallKind::kLj104, WallSide::kBoth);
+TEST(WallForce, EveryKindsForceIsMinusEnergyGradientIn2DAnd3D) {
+  for (const WallKindSpec& kind : wall_kinds()) {
+    if (kind.reflects()) continue;
+    SCOPED_TRACE(kind.name);
+    for (const WallSide side : {WallSide::kLo, WallSide::kHi, WallSide::kBoth}) {
+      expect_force_is_minus_energy_gradient<2>(kind.name, side);
+      expect_force_is_minus_energy_gradient<3>(kind.name, side);
+    }
+  }
 }
 
 TEST(WallForce, EnergyIsShiftedToZeroAtTheCutoffAndNothingActsBeyond) {
-  for (const WallKind kind : {WallKind::kLj93, WallKind::kLj104}) {
+  for (const WallKindSpec& kind : wall_kinds()) {
+    if (kind.reflects()) continue;
+    SCOPED_TRACE(kind.name);
     System<2> s = particles_near<2>({Vec<2>{{2.0, 5.0 + 3.0 - 1e-9}}, Vec<2>{{4.0, 5.0 + 3.01}}},
-                                    lj_wall(kind, WallSide::kLo, 5.0));
+                                    soft_wall(kind.name, WallSide::kLo, 5.0));
     EXPECT_NEAR(wall_energy(s), 0.0, 1e-9);
     EXPECT_EQ(s.particles.f[1][1], 0.0);
     EXPECT_EQ(s.particles.pe[1], 0.0);
@@ -139,7 +172,7 @@ TEST(WallForce, ActsOnlyOnItsSideItsSpeciesAndFreeParticles) {
   // Particles 1 and 3 are of species 0, 2 and 4 of species 1; 1 and 2 above, 3 and 4 below.
   System<2> s = particles_near<2>(
       {Vec<2>{{1.0, 6.0}}, Vec<2>{{2.0, 6.0}}, Vec<2>{{3.0, 4.0}}, Vec<2>{{4.0, 4.0}}},
-      lj_wall(WallKind::kLj104, WallSide::kLo, 5.0), 2);
+      soft_wall("lj104", WallSide::kLo, 5.0), 2);
   s.walls[0].species = {1, 0};
   wall_energy(s);
   EXPECT_GT(s.particles.f[1][0], 0.0);  // above, species 0, r = 1 < sigma: pushed up

@@ -1,8 +1,9 @@
-// Cross-check of the 9/3 wall against LAMMPS (`lmp`, Debian package `lammps`): the same 3D
-// configuration near a `zlo` wall, `fix wall/lj93` with the same epsilon, sigma and cutoff and
-// no pair interaction (`pair_style zero`), `run 0`; the total wall energy (LAMMPS shifts it to
-// zero at the cutoff as macromd does), the force on every atom and the force on the wall must
-// agree to round-off.
+// Cross-check of every wall kind that has a LAMMPS counterpart (force/wall_kinds.hpp: lj93,
+// lj126, harmonic) against LAMMPS (`lmp`, Debian package `lammps`): the same 3D configuration
+// near a `zlo` wall, its `fix wall/...` with the same epsilon, sigma and cutoff and no pair
+// interaction (`pair_style zero`), `run 0`; the total wall energy (LAMMPS shifts it to zero at
+// the cutoff as macromd does), the force on every atom and the force on the wall must agree to
+// round-off. A kind added to the registry with a LAMMPS fix is checked here without a new test.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "macromd/force/wall_force.hpp"
+#include "macromd/force/wall_kinds.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {
@@ -25,9 +27,7 @@ namespace fs = std::filesystem;
 
 constexpr double kEpsilon = 1.3, kSigma = 0.9, kCutoff = 2.4, kWallZ = 0.0;
 
-TEST(WallLammps, Lj93EnergyAndForcesMatchLammpsFixWallLj93) {
-  ASSERT_EQ(std::system("command -v lmp > /dev/null 2>&1"), 0)
-      << "the LAMMPS binary `lmp` is not on PATH (apt-get install lammps; scripts/setup does)";
+void expect_matches_lammps(const WallKindSpec& kind) {
   // 40 atoms at random heights 0.6 to 3.0 above the wall: most within the cutoff, some beyond.
   System<3> s;
   s.box = {{{0.0, 0.0, 0.0}},
@@ -43,7 +43,7 @@ TEST(WallLammps, Lj93EnergyAndForcesMatchLammpsFixWallLj93) {
   wall.axis = 2;
   wall.position = kWallZ;
   wall.side = WallSide::kLo;
-  wall.kind = WallKind::kLj93;
+  wall.law = kind.law;
   wall.epsilon = kEpsilon;
   wall.sigma = kSigma;
   wall.cutoff = kCutoff;
@@ -53,7 +53,7 @@ TEST(WallLammps, Lj93EnergyAndForcesMatchLammpsFixWallLj93) {
   double energy = 0.0;
   for (const double e : s.particles.pe) energy += e;
 
-  const testing::TempDir dir("macromd_wall_lammps");
+  const testing::TempDir dir("macromd_wall_lammps_" + std::string(kind.name));
   {
     std::ofstream data(dir.path() / "atoms.data");
     data << "wall cross-check\n\n40 atoms\n1 atom types\n\n0 10 xlo xhi\n0 10 ylo yhi\n0 10 zlo "
@@ -64,10 +64,10 @@ TEST(WallLammps, Lj93EnergyAndForcesMatchLammpsFixWallLj93) {
     std::ofstream in(dir.path() / "in.wall");
     in << fmt::format(
         "units lj\natom_style atomic\nboundary p p f\nread_data atoms.data\npair_style zero "
-        "2.5\npair_coeff * *\nfix w all wall/lj93 zlo {} {:.17g} {:.17g} {:.17g}\n"
+        "2.5\npair_coeff * *\nfix w all {} zlo {} {:.17g} {:.17g} {:.17g}\n"
         "thermo_style custom step f_w f_w[1]\nthermo_modify norm no format float %.17g\n"
         "dump d all custom 1 forces.dump id fx fy fz\ndump_modify d format float %.17g\nrun 0\n",
-        kWallZ, kEpsilon, kSigma, kCutoff);
+        kind.lammps_fix, kWallZ, kEpsilon, kSigma, kCutoff);
   }
   const std::string command =
       fmt::format("cd '{}' && lmp -in in.wall -log log.lammps -screen none > lmp.out 2>&1",
@@ -108,6 +108,19 @@ TEST(WallLammps, Lj93EnergyAndForcesMatchLammpsFixWallLj93) {
   }
   EXPECT_GT(felt, 25) << "most atoms should be within the cutoff";
   EXPECT_LT(felt, 40) << "some atoms should be beyond it";
+}
+
+TEST(WallLammps, EveryKindWithALammpsFixMatchesItsEnergyAndForces) {
+  ASSERT_EQ(std::system("command -v lmp > /dev/null 2>&1"), 0)
+      << "the LAMMPS binary `lmp` is not on PATH (apt-get install lammps; scripts/setup does)";
+  int checked = 0;
+  for (const WallKindSpec& kind : wall_kinds()) {
+    if (kind.lammps_fix.empty()) continue;
+    SCOPED_TRACE(kind.lammps_fix);
+    expect_matches_lammps(kind);
+    ++checked;
+  }
+  EXPECT_GE(checked, 3) << "lj93, lj126 and harmonic have LAMMPS counterparts";
 }
 
 }  // namespace

@@ -69,11 +69,15 @@ axis = "y"
 position = 1.0
 side = "lo"
 kind = "{1}"
+{10}
 )",
                      dimension, kind, dt, three ? "[20, 20, 20]" : "[20, 20]",
                      three ? "[0.3, 0, 0.2]" : "[0.3, 0]", three ? "box" : "rectangle",
                      three ? "[10, 8, 10]" : "[10, 8]", three ? "[10.5, 8.5, 10.5]" : "[10.5, 8.5]",
-                     three ? "sc" : "square", three ? "[0, -1, 0]" : "[0, -1]");
+                     three ? "sc" : "square", three ? "[0, -1, 0]" : "[0, -1]",
+                     // The spring's default (epsilon 1, cutoff 2.5) is too soft to stop a ball
+                     // that falls 4.5 before it touches: with 4 it turns at y = 2.3.
+                     kind == "harmonic" ? "epsilon = 4.0" : "");
 }
 
 // Largest |E(t) - E(0)| / E(0) over the fall, the bounce and the rise (t = 8 tau).
@@ -110,6 +114,8 @@ void expect_bounce_conserves_energy(const std::string& kind) {
 TEST(Walls, ParticleBouncingOffEachWallKindKeepsItsEnergy) {
   expect_bounce_conserves_energy<3>("lj93");
   expect_bounce_conserves_energy<2>("lj104");
+  expect_bounce_conserves_energy<2>("lj126");
+  expect_bounce_conserves_energy<3>("harmonic");
   // The mirror x -> 2X - x moves the particle up by at most 2 |v| dt within its step, so in
   // gravity a reflection may change the energy by up to 2 m g |v| dt (|v| < 3.8 here).
   EXPECT_LT(bounce_drift<2>("reflecting", 0.002), 2.0 * 3.8 * 0.002 / 8.0);

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "macromd/force/wall_kinds.hpp"
 #include "macromd/render/colormap.hpp"
 #include "macromd/scenario/parse.hpp"
 #include "macromd/scenario/schema.hpp"
@@ -338,6 +339,31 @@ TEST(KeysCommand, ListsKeysOfAPrefixAndRefusesAnUnknownOne) {
   EXPECT_NE(unknown.output.find("no scenario key starts with 'outptu' (did you mean 'output'?)"),
             std::string::npos)
       << unknown.output;
+}
+
+// The table of wall kinds in docs/scenario.md (the rows after "| kind | energy | use |") lists
+// each kind of force/wall_kinds.hpp once, with the registry's formula, and no other kind.
+TEST(Schema, WallKindsTableIsTheRegistry) {
+  const std::string doc = slurp(std::string(MACROMD_SOURCE_DIR) + "/docs/scenario.md");
+  std::istringstream in(doc);
+  std::string line;
+  while (std::getline(in, line) && line.rfind("| kind | energy | use |", 0) != 0) {
+  }
+  ASSERT_TRUE(in) << "docs/scenario.md has no '| kind | energy | use |' table";
+  std::getline(in, line);  // |---|---|---|
+  std::map<std::string, std::string> documented;
+  const std::regex row(R"(^\| `([a-z0-9]+)` \| ([^|]*) \|)");
+  std::smatch m;
+  while (std::getline(in, line) && std::regex_search(line, m, row))
+    EXPECT_TRUE(documented.emplace(m[1], m[2]).second) << m[1] << " is documented twice";
+  for (const WallKindSpec& kind : wall_kinds()) {
+    const auto it = documented.find(std::string(kind.name));
+    ASSERT_NE(it, documented.end()) << "docs/scenario.md's wall kinds lack " << kind.name;
+    EXPECT_EQ(it->second, kind.energy) << kind.name;
+  }
+  EXPECT_EQ(documented.size(), wall_kinds().size()) << "docs/scenario.md lists a kind the "
+                                                       "registry (force/wall_kinds.hpp) lacks";
+  EXPECT_EQ(schema_choices("wall", "kind"), wall_kind_names());
 }
 
 }  // namespace

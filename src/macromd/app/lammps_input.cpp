@@ -13,6 +13,7 @@
 
 #include "macromd/app/lammps_lattice.hpp"
 #include "macromd/core/error.hpp"
+#include "macromd/force/wall_kinds.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/scenario/toml_text.hpp"
 
@@ -614,10 +615,9 @@ class Translator {
     need_data(c);
     (void)group_named(c, 2);
     const std::string& style = c.words[3].text;
-    static const std::set<std::string> known = {"nve",       "setforce",  "move",
-                                                "gravity",   "viscous",   "wall/reflect",
-                                                "wall/lj93", "enforce2d", "langevin"};
-    if (!known.contains(style))
+    static const std::set<std::string> known = {"nve",     "setforce",     "move",      "gravity",
+                                                "viscous", "wall/reflect", "enforce2d", "langevin"};
+    if (!known.contains(style) && wall_kind_of_lammps_fix(style) == nullptr)
       c.fail(3, fmt::format("fix {} is not translated by macromd from-lammps", style));
     fixes_.push_back({c, c.words[2].text});
   }
@@ -840,21 +840,23 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
           c.fail(4, fmt::format("a reflecting wall on one side of {} only is not translated",
                                 kAxes[d]));
       }
-    } else if (style == "wall/lj93") {
-      c.need(9, "fix ID all wall/lj93 FACE EDGE|COORD EPSILON SIGMA CUTOFF");
+    } else if (const WallKindSpec* kind = wall_kind_of_lammps_fix(style)) {
+      c.need(9, fmt::format("fix ID all {} FACE EDGE|COORD EPSILON SIGMA CUTOFF", style));
       const std::string& face = c.words[4].text;
       const int a = axis_of(c, 4, face[1] == 'l' ? 'l' : 'h');
       if (a >= dim || periodic_[a]) c.fail(4, "a wall needs boundary f on its axis");
       const bool lo = face[1] == 'l';
       const double position =
           c.words[5].text == "EDGE" ? (lo ? data_->lo[a] : data_->hi[a]) : c.number(5);
-      if (c.words.size() > 9) c.fail(9, "fix wall/lj93 keywords are not translated");
+      if (c.words.size() > 9) c.fail(9, fmt::format("fix {} keywords are not translated", style));
       walls += fmt::format(
-          "\n[[wall]]\nname = {}\naxis = {}\nposition = {}\nside = {}\nkind = \"lj93\"\n"
-          "epsilon = {}\nsigma = {}\ncutoff = {}\n",
+          "\n[[wall]]\nname = {}\naxis = {}\nposition = {}\nside = {}\nkind = {}\n"
+          "epsilon = {}\n",
           toml_string(c.words[1].text + "_" + face), toml_string(kAxes[a]), toml_float(position),
-          toml_string(lo ? "lo" : "hi"), toml_float(c.number(6)), toml_float(c.number(7)),
-          toml_float(c.number(8)));
+          toml_string(lo ? "lo" : "hi"), toml_string(kind->name), toml_float(c.number(6)));
+      // LAMMPS reads SIGMA of every wall style; the kinds whose law ignores it drop it.
+      if (kind->has_sigma) walls += fmt::format("sigma = {}\n", toml_float(c.number(7)));
+      walls += fmt::format("cutoff = {}\n", toml_float(c.number(8)));
     }
     if (style == "langevin") {
       c.need(8, "fix ID GROUP langevin TSTART TSTOP DAMP SEED");

@@ -6,7 +6,8 @@
 // lj/cut, mie/cut, morse, zero and hybrid with pair_coeff and pair_modify shift yes, bond_style
 // harmonic with bond_coeff, special_bonds lj 0 1 1, neighbor/neigh_modify, timestep, fix nve,
 // setforce 0 0 0, move linear, gravity, viscous, langevin (statistically equivalent only),
-// wall/reflect, wall/lj93, enforce2d, thermo, thermo_style, thermo_modify norm, run, dump,
+// wall/reflect, the walls of force/wall_kinds.hpp with a LAMMPS counterpart (wall/lj93,
+// wall/lj126, wall/harmonic), enforce2d, thermo, thermo_style, thermo_modify norm, run, dump,
 // write_dump, include, and variables `${name}` / `$x` set by `variable` (index, string, equal
 // with a number) or given on the command line. Every other command is refused at its line,
 // naming it; nothing is dropped silently.

@@ -3,7 +3,8 @@
 // velocity along its normal (a piston), and its books. It is part of the state (System::walls)
 // because it moves: the force term (force/wall_force.hpp) reads its position and writes the
 // force the material exerts on it; the motion rule (integrate/wall_motion.hpp) moves it,
-// reflects particles off reflecting walls and adds up the work it does.
+// reflects particles off reflecting walls and adds up the work it does. What kind of wall it is
+// (its law) comes from the registry of kinds, force/wall_kinds.hpp.
 //
 // Side. `kLo`: the wall bounds the material from below along its axis (a floor): it acts on
 // particles at x > position and pushes them towards +axis. `kHi`: from above (a ceiling), on
@@ -16,16 +17,24 @@
 
 namespace macromd {
 
-enum class WallKind { kLj93, kLj104, kReflecting };
 enum class WallSide { kLo, kHi, kBoth };
+
+// What a soft wall does to a particle at distance r > 0 on its side: the force along the
+// normal, positive away from the plane (epsilon / sigma), and the unshifted energy (epsilon).
+struct WallTerm {
+  double force;
+  double energy;
+};
+// A soft wall's law, of the wall's own coefficients; the kinds are force/wall_kinds.hpp.
+using WallLaw = WallTerm (*)(double epsilon, double sigma, double cutoff, double r);
 
 struct Wall {
   std::string name;
   int axis = 0;
   double position = 0.0;  // current position of the plane, sigma
   WallSide side = WallSide::kBoth;
-  WallKind kind = WallKind::kReflecting;
-  double epsilon = 1.0, sigma = 1.0, cutoff = 2.5;  // LJ kinds only
+  WallLaw law = nullptr;  // null: a reflecting wall, a motion rule (integrate/wall_motion.hpp)
+  double epsilon = 1.0, sigma = 1.0, cutoff = 2.5;  // soft kinds only
   // Prescribed velocity along +axis between start and stop (simulated time); at rest outside
   // that window, or in a stage that holds tools still (moving = false).
   double velocity = 0.0;
@@ -48,6 +57,7 @@ struct Wall {
   [[nodiscard]] double velocity_at(double t) const {
     return (moving && t >= start_time && t < stop_time) ? velocity : 0.0;
   }
+  [[nodiscard]] bool reflects() const { return law == nullptr; }
   [[nodiscard]] bool acts_on(int s) const {
     return species.empty() || (s < static_cast<int>(species.size()) && species[s]);
   }

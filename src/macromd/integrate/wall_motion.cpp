@@ -32,7 +32,7 @@ void move_walls(System<D>& system, double dt) {
     wall.force_before = wall.force;
     wall.position += u * dt;
     wall.impulse = 0.0;
-    if (wall.kind != WallKind::kReflecting) continue;
+    if (!wall.reflects()) continue;
     double* __restrict x = p.x[wall.axis].data();
     double* __restrict v = p.v[wall.axis].data();
     for (std::size_t i = 0; i < p.n_local(); ++i) {
@@ -54,7 +54,7 @@ void move_walls(System<D>& system, double dt) {
 template <int D>
 void settle_walls(System<D>& system, double dt) {
   for (Wall& wall : system.walls) {
-    if (wall.kind == WallKind::kReflecting) {
+    if (wall.reflects()) {
       wall.force = -wall.impulse / dt;
     } else {
       wall.work -= 0.5 * (wall.force_before + wall.force) * wall.step_velocity * dt;

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <utility>
 
+#include "macromd/force/wall_kinds.hpp"
 #include "macromd/scenario/overrides.hpp"
 #include "macromd/scenario/pair_section.hpp"
 #include "macromd/scenario/schema.hpp"
@@ -107,6 +108,24 @@ const std::map<std::string, Names>& shape_keys() {
 
 bool contains(const Names& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// "\"a\", \"b\" or \"c\"": the choices of a key, for a hint.
+std::string quoted_choices(const Names& names) {
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k > 0) text += k + 1 == names.size() ? " or " : ", ";
+    text += '"' + names[k] + '"';
+  }
+  return text;
+}
+
+// The wall kinds that take `parameter` (epsilon, sigma, cutoff).
+Names kinds_taking(std::string_view parameter) {
+  Names names;
+  for (const WallKindSpec& kind : wall_kinds())
+    if (kind.takes(parameter)) names.emplace_back(kind.name);
+  return names;
 }
 
 // Where a missing section is reported: the top of the file.
@@ -871,18 +890,19 @@ class Validator {
               fmt::format("{} is outside the box, which spans [{}, {}] along {}", w.position, lo,
                           hi, axis));
       w.side = r.choice("side", kWallSides, "wall side").value_or(w.side);
-      r.require("kind", "kind = \"lj93\", \"lj104\" or \"reflecting\"");
+      r.require("kind", fmt::format("kind = {}", quoted_choices(kWallKinds)));
       w.kind = *r.choice("kind", kWallKinds, "wall kind");
-      if (w.kind == "reflecting") {
-        for (const char* key : {"epsilon", "sigma", "cutoff"})
-          if (r.has(key))
-            r.fail_key(key, fmt::format("a reflecting wall has no {}; it only mirrors", key),
-                       "kind = \"lj93\" or \"lj104\" for a soft wall");
-      } else {
-        w.epsilon = positive(r, "epsilon", w.epsilon);
-        w.sigma = positive(r, "sigma", w.sigma);
-        w.cutoff = optional_positive(r, "cutoff");
-      }
+      const WallKindSpec& kind = *find_wall_kind(w.kind);
+      for (const char* key : {"epsilon", "sigma", "cutoff"})
+        if (r.has(key) && !kind.takes(key))
+          r.fail_key(key,
+                     kind.reflects()
+                         ? fmt::format("a reflecting wall has no {}; it only mirrors", key)
+                         : fmt::format("a {} wall has no {}", w.kind, key),
+                     fmt::format("kind = {} take it", quoted_choices(kinds_taking(key))));
+      if (kind.takes("epsilon")) w.epsilon = positive(r, "epsilon", w.epsilon);
+      if (kind.takes("sigma")) w.sigma = positive(r, "sigma", w.sigma);
+      if (kind.takes("cutoff")) w.cutoff = optional_positive(r, "cutoff");
       w.velocity = r.number("velocity").value_or(0.0);
       w.start = non_negative(r, "start", w.start);
       if (const auto stop = r.number("stop")) {

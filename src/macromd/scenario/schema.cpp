@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "macromd/force/wall_kinds.hpp"
 #include "macromd/scenario/suggest.hpp"
 
 namespace macromd {
@@ -199,10 +200,10 @@ std::vector<SectionSpec> make_schema() {
     key("axis", "string", "", kRequired, "`x`, `y` or (3D) `z`: the wall's normal; the box must not be periodic along it").one_of({"x", "y", "z"}),
     key("position", "number", "", kRequired, "where the plane is at the start, sigma; within the box along `axis`"),
     key("side", "string", "", "\"both\"", "`lo`: the wall is a floor, acting on particles at coordinates above `position` and pushing them up; `hi`: a ceiling, acting on particles below it; `both`: particles on either side, each pushed away from the plane").one_of({"lo", "hi", "both"}),
-    key("kind", "string", "", kRequired, "`lj93`, `lj104` or `reflecting` (below)").one_of({"lj93", "lj104", "reflecting"}),
-    key("epsilon", "number", "> 0", "1.0", "LJ kinds: strength, epsilon"),
-    key("sigma", "number", "> 0", "1.0", "LJ kinds: range, sigma"),
-    key("cutoff", "number", "> 0", "simulation.cutoff * sigma", "LJ kinds: distance beyond which the wall does nothing, **absolute**, sigma"),
+    key("kind", "string", "", kRequired, "the wall's law: one of the kinds below (force/wall_kinds.hpp)").one_of(wall_kind_names()),
+    key("epsilon", "number", "> 0", "1.0", "soft kinds: strength, epsilon"),
+    key("sigma", "number", "> 0", "1.0", "the LJ kinds: range, sigma"),
+    key("cutoff", "number", "> 0", "simulation.cutoff * sigma", "soft kinds: distance beyond which the wall does nothing, **absolute**, sigma"),
     key("velocity", "number", "", "0.0", "velocity of the plane along +`axis`, sigma / tau (negative: towards lower coordinates)"),
     key("start", "number", ">= 0", "0.0", "simulated time at which it starts moving, tau"),
     key("stop", "number", "> `start`", "never", "simulated time at which it stops, tau"),

@@ -16,6 +16,7 @@
 #include "macromd/force/make_pair_force.hpp"
 #include "macromd/force/potentials.hpp"
 #include "macromd/force/wall_force.hpp"
+#include "macromd/force/wall_kinds.hpp"
 #include "macromd/integrate/explosion.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/import_resolution.hpp"
@@ -335,9 +336,7 @@ Wall make_wall(const WallSection& w, const Scenario& scenario, const PairTable& 
   wall.axis = w.axis;
   wall.position = w.position;
   wall.side = w.side == "lo" ? WallSide::kLo : w.side == "hi" ? WallSide::kHi : WallSide::kBoth;
-  wall.kind = w.kind == "lj93"    ? WallKind::kLj93
-              : w.kind == "lj104" ? WallKind::kLj104
-                                  : WallKind::kReflecting;
+  wall.law = find_wall_kind(w.kind)->law;  // the parser took only registered kinds
   wall.epsilon = w.epsilon;
   wall.sigma = w.sigma;
   wall.cutoff = w.cutoff.value_or(scenario.simulation.cutoff * w.sigma);
@@ -371,7 +370,7 @@ void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>
                       spec.side, spec.side == "lo" ? "above" : "below", axis, wall.position),
           spec.origin.of("position"), "move the wall, or give it side = \"both\"");
     const double limit = sim.min_start_distance * wall.sigma;
-    if (wall.kind != WallKind::kReflecting && !sim.allow_close_start && std::abs(d) < limit)
+    if (find_wall_kind(spec.kind)->singular && !sim.allow_close_start && std::abs(d) < limit)
       throw InputError(
           fmt::format("wall '{}': particle {} of body '{}' starts {:.4g} from the wall, closer "
                       "than {} sigma ({:.4g}): the wall would throw it away",
@@ -590,9 +589,9 @@ Model<D> build_model(const Scenario& scenario) {
     system.walls.push_back(make_wall(w, scenario, system.pairs));
     check_wall_start(w, system.walls.back(), system, scenario.simulation);
   }
-  const bool lj_walls = std::any_of(system.walls.begin(), system.walls.end(),
-                                    [](const Wall& w) { return w.kind != WallKind::kReflecting; });
-  if (lj_walls) model.forces.add(std::make_unique<WallForce<D>>());
+  const bool soft_walls = std::any_of(system.walls.begin(), system.walls.end(),
+                                      [](const Wall& w) { return !w.reflects(); });
+  if (soft_walls) model.forces.add(std::make_unique<WallForce<D>>());
   for (std::size_t e = 0; e < scenario.explosions.size(); ++e)
     model.explosions.push_back(make_explosion<D>(scenario.explosions[e], static_cast<int>(e),
                                                  system, scenario.simulation));
