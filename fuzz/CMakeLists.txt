@@ -6,6 +6,9 @@
 set(MACROMD_FUZZ_TARGETS scenario lammps_data extxyz checkpoint)
 set(MACROMD_FUZZ_SOURCES
   ${CMAKE_SOURCE_DIR}/src/macromd/core/error.cpp
+  ${CMAKE_SOURCE_DIR}/src/macromd/core/species.cpp
+  ${CMAKE_SOURCE_DIR}/src/macromd/force/potentials.cpp
+  ${CMAKE_SOURCE_DIR}/src/macromd/force/wall_kinds.cpp
   ${CMAKE_SOURCE_DIR}/src/macromd/io/atomic_file.cpp
   ${CMAKE_SOURCE_DIR}/src/macromd/io/checkpoint_file.cpp
   ${CMAKE_SOURCE_DIR}/src/macromd/io/extxyz.cpp
@@ -34,9 +37,9 @@ else()
     add_test(NAME FuzzReplay.${t} COMMAND fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
   endforeach()
   # libFuzzer itself for a few seconds a target, when clang is here (exit 77: skipped, and why).
-  # It builds the whole library a second time with clang and sanitizers (minutes on 2 cores), so
-  # it is part of the suite only when asked for: -DMACROMD_FUZZ_SMOKE=ON, or `scripts/fuzz --smoke`.
-  option(MACROMD_FUZZ_SMOKE "run a short libFuzzer campaign of every target in the test suite" OFF)
+  # It builds the code under test a second time with clang and sanitizers (preset fuzz, about 90 s
+  # on 2 cores), which scripts/test does before the suite; -DMACROMD_FUZZ_SMOKE=OFF leaves it out.
+  option(MACROMD_FUZZ_SMOKE "run a short libFuzzer campaign of every target in the test suite" ON)
   if(MACROMD_FUZZ_SMOKE)
     add_test(NAME FuzzSmoke.libFuzzer COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --smoke)
     set_tests_properties(FuzzSmoke.libFuzzer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
