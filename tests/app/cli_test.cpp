@@ -275,6 +275,8 @@ TEST_F(Cli, InitWritesTheInitialConfiguration) {
             std::string::npos)
       << comment;
   EXPECT_NE(comment.find("Lattice=\"24 0 0 0 24 0 0 0 1\""), std::string::npos) << comment;
+  // Quoted once, by the writer (it once came out as Origin="\"0 0 0\"", which ASE reads as text).
+  EXPECT_NE(comment.find(" Origin=\"0 0 0\" "), std::string::npos) << comment;
 }
 
 TEST_F(Cli, UnknownFileAndUnknownCommandExitTwo) {

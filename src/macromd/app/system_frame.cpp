@@ -30,7 +30,7 @@ XyzFrame frame_of(const System<D>& system, std::int64_t step, double time,
   std::string origin;
   for (int d = 0; d < 3; ++d)
     origin += fmt::format("{}{}", d ? " " : "", d < D ? system.box.lo[d] : 0.0);
-  frame.info["Origin"] = "\"" + origin + "\"";
+  frame.info["Origin"] = origin;  // the writer quotes it (it holds spaces)
   frame.info["Time"] = fmt::format("{}", time);
   frame.info["Step"] = fmt::format("{}", step);
 
