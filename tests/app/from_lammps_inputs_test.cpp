@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -220,7 +221,7 @@ TEST(FromLammpsInputs, MixtureBetweenLjWallsWithHybridPairStyleMatchesLammps) {
 }
 
 // The same mixture between the other walls that have a LAMMPS fix (force/wall_kinds.hpp): a
-// 12/6 floor and a harmonic ceiling, whose cutoff 1.5 reaches the top rows.
+// 12/6 floor and a harmonic ceiling, whose cutoff 3.0 reaches the top rows (2.2 below it).
 TEST(FromLammpsInputs, MixtureBetweenLj126AndHarmonicWallsMatchesLammps) {
   const fs::path dir = fresh_dir("macromd_from_lammps_other_walls");
   std::string input = kMixture;
@@ -228,7 +229,7 @@ TEST(FromLammpsInputs, MixtureBetweenLj126AndHarmonicWallsMatchesLammps) {
        {std::pair<std::string, std::string>{"fix 2 all wall/lj93 ylo EDGE 1.0 1.0 2.5",
                                             "fix 2 all wall/lj126 ylo EDGE 1.0 1.0 2.5"},
         {"fix 3 all wall/lj93 yhi EDGE 1.5 1.0 2.5",
-         "fix 3 all wall/harmonic yhi EDGE 3.0 1.0 1.5"}}) {
+         "fix 3 all wall/harmonic yhi EDGE 3.0 1.0 3.0"}}) {
     const std::size_t at = input.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     input.replace(at, from.size(), to);
@@ -239,6 +240,14 @@ TEST(FromLammpsInputs, MixtureBetweenLj126AndHarmonicWallsMatchesLammps) {
   const std::string scenario = read_text(dir / "run.toml");
   for (const char* kind : {"kind = \"lj126\"", "kind = \"harmonic\""})
     EXPECT_NE(scenario.find(kind), std::string::npos) << kind;
+  // Both walls pushed on the fluid, so the agreement above covers their laws.
+  const Columns ours = read_csv(dir / "out" / "thermo.csv");
+  for (const char* column : {"wall.2_ylo.force_y", "wall.3_yhi.force_y"}) {
+    ASSERT_TRUE(ours.contains(column)) << column;
+    const auto& force = ours.at(column);
+    EXPECT_TRUE(std::any_of(force.begin(), force.end(), [](double f) { return f != 0.0; }))
+        << column << " is zero at every step";
+  }
   fs::remove_all(dir);
 }
 
