@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "macromd/io/extxyz.hpp"
-#include "support/run_binary.hpp"
+#include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {

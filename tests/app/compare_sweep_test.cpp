@@ -13,7 +13,7 @@
 #include "macromd/core/error.hpp"
 #include "macromd/io/field_csv_reader.hpp"
 #include "support/field_grids.hpp"
-#include "support/run_binary.hpp"
+#include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/lammps_compare.hpp"
+#include "support/read_text.hpp"
 
 namespace {
 
@@ -25,12 +26,7 @@ namespace fs = std::filesystem;
 
 using Columns = macromd::testing_lammps::Columns;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using macromd::testing::read_text;
 
 using macromd::testing_lammps::read_csv;  // thermo.csv as columns
 

@@ -13,28 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
+using testing::read_text;
 
-Result run_binary(const std::string& arguments, int threads = 1) {
-  const std::string command =
-      fmt::format("OMP_NUM_THREADS={} {} {} 2>&1", threads, MACROMD_BINARY, arguments);
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using testing::Result;
+using testing::run_macromd;
 
 constexpr const char* kScenario = R"(
 [simulation]
@@ -76,7 +64,7 @@ thermo = 25
 TEST(PhysicsCli, CheckReportsBondsWallsAndExplosions) {
   const testing::TempDir dir("macromd_physics_cli");
   std::ofstream(dir.file("walls.toml")) << kScenario;
-  const Result r = run_binary("check " + dir.file("walls.toml"));
+  const Result r = run_macromd("check " + dir.file("walls.toml"));
   ASSERT_EQ(r.status, 0) << r.output;
   // 30 x 6 square lattice bonded to its 4 neighbours, periodic along x: 30 x 6 + 30 x 5 bonds.
   EXPECT_NE(r.output.find("180 particles, 330 bonds"), std::string::npos) << r.output;
@@ -91,7 +79,7 @@ TEST(PhysicsCli, RunWritesWallAndBondColumnsAndTheBlastShows) {
   const testing::TempDir dir("macromd_physics_cli");
   std::ofstream(dir.file("walls.toml")) << kScenario;
   const Result r =
-      run_binary("run --quiet " + dir.file("walls.toml") + " --out " + dir.file("run"));
+      run_macromd("run --quiet " + dir.file("walls.toml") + " --out " + dir.file("run"));
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream csv(dir.path() / "run" / "thermo.csv");
   std::string header, line;
@@ -120,13 +108,6 @@ TEST(PhysicsCli, RunWritesWallAndBondColumnsAndTheBlastShows) {
   EXPECT_NE(text.str().find("[[explosion]]"), std::string::npos);
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Walls (serial sums), a Langevin stage (counter-based noise) and a thermal blast (likewise):
 // the same thermo.csv, byte for byte, on 1 and 2 threads.
 TEST(PhysicsCli, WallsLangevinAndThermalBlastGiveTheSameRunOnOneAndTwoThreads) {
@@ -137,9 +118,9 @@ TEST(PhysicsCli, WallsLangevinAndThermalBlastGiveTheSameRunOnOneAndTwoThreads) {
       "region = { type = \"rectangle\", lo = [0, 2], hi = [10, 8] }\n";
   std::ofstream(dir.file("walls.toml")) << scenario;
   for (const int threads : {1, 2}) {
-    const Result r = run_binary(fmt::format("run --quiet {} --out {}", dir.file("walls.toml"),
-                                            dir.file("run" + std::to_string(threads))),
-                                threads);
+    const Result r = run_macromd(fmt::format("run --quiet {} --out {}", dir.file("walls.toml"),
+                                             dir.file("run" + std::to_string(threads))),
+                                 threads);
     ASSERT_EQ(r.status, 0) << r.output;
   }
   const std::string one = read_text(dir.path() / "run1" / "thermo.csv");

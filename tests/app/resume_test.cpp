@@ -26,17 +26,12 @@
 namespace macromd {
 namespace {
 
+using testing::read_text;
+
 namespace fs = std::filesystem;
 using testing::run_macromd;
 
 const std::string kExamples = std::string(MACROMD_SOURCE_DIR) + "/examples";
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Every file a run wrote, by path relative to the run directory, but those a resume rewrites
 // by design: the manifest, the lock and the checkpoints.
@@ -48,7 +43,7 @@ std::map<std::string, std::string> outputs_of(const fs::path& run) {
     const std::string name = relative.generic_string();
     if (name == "manifest.json" || name == "macromd.lock" || name.starts_with("checkpoints/"))
       continue;
-    files[name] = slurp(entry.path());
+    files[name] = read_text(entry.path());
   }
   return files;
 }
@@ -73,7 +68,7 @@ void expect_same_outputs(const fs::path& expected, const fs::path& actual,
 }
 
 nlohmann::json manifest_of(const fs::path& run) {
-  return nlohmann::json::parse(slurp(run / "manifest.json"));
+  return nlohmann::json::parse(read_text(run / "manifest.json"));
 }
 
 // What a run killed outright leaves in its manifest: "running".
@@ -370,16 +365,16 @@ void expect_signal_then_resume(const fs::path& root, const fs::path& scenario, c
   const fs::path out = root / fmt::format("signal-{}", signal_number);
   const fs::path log = root / "log.txt";
   const pid_t pid = start({"run", "--quiet", scenario.string(), "--out", out.string()}, log);
-  ASSERT_TRUE(wait_for([&] { return slurp(out / "thermo.csv.part").size() > 30000; }))
-      << slurp(log);
+  ASSERT_TRUE(wait_for([&] { return read_text(out / "thermo.csv.part").size() > 30000; }))
+      << read_text(log);
   kill(pid, signal_number);
   int raw = 0;
   waitpid(pid, &raw, 0);
-  ASSERT_TRUE(WIFEXITED(raw)) << slurp(log);
-  EXPECT_EQ(WEXITSTATUS(raw), expected_status) << slurp(log);
+  ASSERT_TRUE(WIFEXITED(raw)) << read_text(log);
+  EXPECT_EQ(WEXITSTATUS(raw), expected_status) << read_text(log);
   EXPECT_EQ(manifest_of(out)["status"], "interrupted");
   EXPECT_EQ(checkpoints_of(out).size(), 1u) << "a signal writes a checkpoint";
-  EXPECT_NE(slurp(log).find("macromd resume"), std::string::npos) << slurp(log);
+  EXPECT_NE(read_text(log).find("macromd resume"), std::string::npos) << read_text(log);
   const auto resumed = run_macromd("resume --quiet " + out.string());
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   expect_same_outputs(ref, out);
@@ -413,9 +408,9 @@ TEST_F(ResumeFixture, TwentyRunsKilledAtRandomMomentsResumeExactly) {
                             log);
     const std::size_t at = rows(random);
     ASSERT_TRUE(wait_for([&] {
-      const std::string thermo = slurp(out / "thermo.csv.part");
+      const std::string thermo = read_text(out / "thermo.csv.part");
       return static_cast<std::size_t>(std::count(thermo.begin(), thermo.end(), '\n')) >= at;
-    })) << slurp(log);
+    })) << read_text(log);
     std::this_thread::sleep_for(std::chrono::microseconds(pause_us(random)));
     kill(pid, SIGKILL);
     int raw = 0;
@@ -441,7 +436,7 @@ TEST_F(ResumeFixture, ADamagedOrTruncatedCheckpointIsRejectedAndThePreviousOneUs
     ASSERT_EQ(r.status, 0) << r.output;
     const std::vector<fs::path> kept = checkpoints_of(out);
     ASSERT_EQ(kept.size(), 2u) << "keep = 2 by default";
-    std::string bytes = slurp(kept.back());
+    std::string bytes = read_text(kept.back());
     if (truncate)
       bytes.resize(bytes.size() / 2);
     else

@@ -29,14 +29,9 @@
 namespace macromd {
 namespace {
 
-namespace fs = std::filesystem;
+using testing::read_text;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+namespace fs = std::filesystem;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -46,7 +41,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 }
 
 nlohmann::json manifest_of(const fs::path& run) {
-  return nlohmann::json::parse(slurp(run / "manifest.json"));
+  return nlohmann::json::parse(read_text(run / "manifest.json"));
 }
 
 // A 2D slab that runs for as long as it is let: a thermo row every 10 steps.
@@ -94,7 +89,7 @@ pid_t start_run(const fs::path& scenario, const fs::path& out, const fs::path& l
 bool wait_for_lines(const fs::path& file, std::size_t lines) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline) {
-    if (lines_of(slurp(file)).size() >= lines) return true;
+    if (lines_of(read_text(file)).size() >= lines) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;
@@ -109,15 +104,15 @@ void expect_interrupted_by(int signal_number, int expected_status, const char* n
   const pid_t pid = start_run(scenario, out, log);
   ASSERT_GT(pid, 0);
   const fs::path thermo = out / "thermo.csv.part";
-  ASSERT_TRUE(wait_for_lines(thermo, 30)) << slurp(log);
+  ASSERT_TRUE(wait_for_lines(thermo, 30)) << read_text(log);
   kill(pid, signal_number);
   int raw = 0;
   waitpid(pid, &raw, 0);
-  ASSERT_TRUE(WIFEXITED(raw)) << "killed by the signal instead of stopping: " << slurp(log);
-  EXPECT_EQ(WEXITSTATUS(raw), expected_status) << slurp(log);
+  ASSERT_TRUE(WIFEXITED(raw)) << "killed by the signal instead of stopping: " << read_text(log);
+  EXPECT_EQ(WEXITSTATUS(raw), expected_status) << read_text(log);
 
-  const std::vector<std::string> message = lines_of(slurp(log));
-  ASSERT_EQ(message.size(), 1u) << slurp(log);
+  const std::vector<std::string> message = lines_of(read_text(log));
+  ASSERT_EQ(message.size(), 1u) << read_text(log);
   EXPECT_NE(message[0].find(fmt::format("interrupted: stopped by {} at step", name)),
             std::string::npos)
       << message[0];
@@ -132,7 +127,7 @@ void expect_interrupted_by(int signal_number, int expected_status, const char* n
   // Every row whole, and the last one is the last thermo step the run reached: nothing lost
   // in a buffer.
   EXPECT_FALSE(fs::exists(out / "thermo.csv")) << "an unfinished log took its final name";
-  const std::string text = slurp(thermo);
+  const std::string text = read_text(thermo);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   const std::vector<std::string> rows = lines_of(text);
@@ -168,10 +163,10 @@ void expect_failed_write(const testing::Result& r, const fs::path& out, const st
       << m.dump();
   EXPECT_GT(m["steps"].get<std::int64_t>(), 0);
   // Written before the failure: still whole.
-  EXPECT_NE(slurp(out / "scenario.resolved.toml").find("[simulation]"), std::string::npos);
+  EXPECT_NE(read_text(out / "scenario.resolved.toml").find("[simulation]"), std::string::npos);
   const std::vector<XyzFrame> frames = read_extxyz((out / "trajectory.extxyz.part").string());
   EXPECT_GE(frames.size(), 1u);
-  const std::string thermo = slurp(out / "thermo.csv.part");
+  const std::string thermo = read_text(out / "thermo.csv.part");
   ASSERT_FALSE(thermo.empty());
   EXPECT_EQ(thermo.back(), '\n');
 }
@@ -238,9 +233,9 @@ TEST(RunEnd, FullDiskIsAnErrorNamingTheFileAndTheManifestTellsIt) {
   EXPECT_EQ(m["status"], "failed") << m.dump();
   EXPECT_EQ(m["exit_status"], 1);
   EXPECT_NE(m["error"].get<std::string>().find("No space left on device"), std::string::npos);
-  EXPECT_NE(slurp(copy / "scenario.resolved.toml").find("[simulation]"), std::string::npos);
+  EXPECT_NE(read_text(copy / "scenario.resolved.toml").find("[simulation]"), std::string::npos);
   EXPECT_GE(read_extxyz((copy / "trajectory.extxyz.part").string()).size(), 1u);
-  const std::string thermo = slurp(copy / "thermo.csv.part");
+  const std::string thermo = read_text(copy / "thermo.csv.part");
   ASSERT_FALSE(thermo.empty());
   EXPECT_EQ(thermo.back(), '\n');
 }
@@ -261,7 +256,7 @@ TEST(RunEnd, ReadOnlyFolderIsAnErrorNamingItAndKeepsWhatIsThere) {
                 fmt::format("run --quiet '{}' --out '{}'", short_scenario.string(), run.string()))
                 .status,
             0);
-  const std::string before = slurp(run / "thermo.csv");
+  const std::string before = read_text(run / "thermo.csv");
   ASSERT_FALSE(before.empty());
 
   // Root ignores permissions: it needs a read-only mount (bound over the folder) instead.
@@ -295,7 +290,7 @@ TEST(RunEnd, ReadOnlyFolderIsAnErrorNamingItAndKeepsWhatIsThere) {
   EXPECT_EQ(output.find("status=0"), std::string::npos) << output;
   EXPECT_NE(output.find("status=1\n"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(folder / "fresh"));
-  EXPECT_EQ(slurp(run / "thermo.csv"), before) << "the earlier run was damaged";
+  EXPECT_EQ(read_text(run / "thermo.csv"), before) << "the earlier run was damaged";
   EXPECT_EQ(manifest_of(run)["status"], "completed");
 }
 

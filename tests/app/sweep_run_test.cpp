@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "macromd/io/field_csv_reader.hpp"
-#include "support/run_binary.hpp"
+#include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {

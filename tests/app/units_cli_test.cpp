@@ -10,15 +10,17 @@
 #include <regex>
 #include <sstream>
 
-#include "support/cli_run.hpp"
+#include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {
 namespace {
 
+using testing::read_text;
+
 namespace fs = std::filesystem;
 using testing::run_macromd;
-using testing::slurp;
+using testing::run_macromd_in;
 
 // The fenced block after the line `<!-- units-example: NAME -->` in docs/units.md.
 std::string doc_block(const std::string& doc, const std::string& name) {
@@ -38,10 +40,10 @@ TEST(UnitsCommand, HelpListsTheOptions) {
 }
 
 TEST(UnitsCommand, WorkedExampleOfTheDocsIsWhatTheProgramPrints) {
-  const std::string doc = slurp(std::string(MACROMD_SOURCE_DIR) + "/docs/units.md");
+  const std::string doc = read_text(std::string(MACROMD_SOURCE_DIR) + "/docs/units.md");
   const std::string file = "tests/app/data/aluminium-slab.toml";
-  EXPECT_EQ(doc_block(doc, "scenario"), slurp(std::string(MACROMD_SOURCE_DIR) + "/" + file));
-  const auto r = run_macromd("units " + file, MACROMD_SOURCE_DIR);
+  EXPECT_EQ(doc_block(doc, "scenario"), read_text(std::string(MACROMD_SOURCE_DIR) + "/" + file));
+  const auto r = run_macromd_in(MACROMD_SOURCE_DIR, "units " + file);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(doc_block(doc, "output"), r.output);
   // The numbers the worked example is about, against a hand calculation from the inputs:
@@ -62,8 +64,8 @@ TEST(UnitsCommand, WorkedExampleOfTheDocsIsWhatTheProgramPrints) {
 }
 
 TEST(UnitsCommand, SizesOfTheScalingTableAndAScenarioWithoutUnits) {
-  const auto r = run_macromd("units tests/app/data/aluminium-slab.toml --sizes 25000,400000",
-                             MACROMD_SOURCE_DIR);
+  const auto r = run_macromd_in(MACROMD_SOURCE_DIR,
+                                "units tests/app/data/aluminium-slab.toml --sizes 25000,400000");
   ASSERT_EQ(r.status, 0) << r.output;
   // 400000 / 100290 particles: sides x sqrt(3.988) = 1.997; the paper's speed 0.14745 x 1.99711;
   // sigma 223.2 um / 1.997; the run's 40000 steps x 1.997.
@@ -73,7 +75,8 @@ TEST(UnitsCommand, SizesOfTheScalingTableAndAScenarioWithoutUnits) {
       << r.output;
   EXPECT_NE(r.output.find("25000    0.4993"), std::string::npos) << r.output;
   testing::TempDir dir;
-  std::string text = slurp(std::string(MACROMD_SOURCE_DIR) + "/tests/app/data/aluminium-slab.toml");
+  std::string text =
+      read_text(std::string(MACROMD_SOURCE_DIR) + "/tests/app/data/aluminium-slab.toml");
   text = text.substr(0, text.find("[units]"));
   std::ofstream(dir.file("plain.toml")) << text;
   const auto plain = run_macromd("units " + dir.file("plain.toml"));
@@ -90,16 +93,16 @@ TEST(UnitsCommand, EpsilonGoesAsTheSoundSpeedSquaredAndSigmaAsTheSize) {
     return m.size() > 2 ? m[1].str() + " " + m[2].str() : std::string("?");
   };
   const auto base =
-      run_macromd("units " + file + " --set units.sound_speed=3210.0", MACROMD_SOURCE_DIR);
+      run_macromd_in(MACROMD_SOURCE_DIR, "units " + file + " --set units.sound_speed=3210.0");
   ASSERT_EQ(base.status, 0) << base.output;
   EXPECT_EQ(value(base.output, "energy"), "4.201 mJ");  // a quarter of 16.80 mJ
-  const auto bigger = run_macromd("units " + file + " --set units.size=0.2", MACROMD_SOURCE_DIR);
+  const auto bigger = run_macromd_in(MACROMD_SOURCE_DIR, "units " + file + " --set units.size=0.2");
   ASSERT_EQ(bigger.status, 0) << bigger.output;
   EXPECT_EQ(value(bigger.output, "length"), "446.4 µm");
-  const auto direct =
-      run_macromd("units " + file +
-                      " --set 'units={sigma = 1e-3, epsilon = 2.0, mass = 8.0, thickness = 0.01}'",
-                  MACROMD_SOURCE_DIR);
+  const auto direct = run_macromd_in(
+      MACROMD_SOURCE_DIR,
+      "units " + file +
+          " --set 'units={sigma = 1e-3, epsilon = 2.0, mass = 8.0, thickness = 0.01}'");
   ASSERT_EQ(direct.status, 0) << direct.output;
   EXPECT_EQ(value(direct.output, "velocity"), "500 mm/s");  // sqrt(2 / 8) m/s
   EXPECT_EQ(value(direct.output, "time"), "2 ms");          // 1e-3 m / 0.5 m/s
@@ -159,13 +162,13 @@ mass = 4e-8
     ++rows;
   }
   EXPECT_EQ(rows, 5);
-  const auto manifest = nlohmann::json::parse(slurp(dir.file("run/manifest.json")));
+  const auto manifest = nlohmann::json::parse(read_text(dir.file("run/manifest.json")));
   ASSERT_TRUE(manifest.contains("units")) << manifest.dump(2);
   EXPECT_DOUBLE_EQ(manifest["units"]["sigma_m"].get<double>(), 2e-4);
   EXPECT_NEAR(manifest["units"]["tau_s"].get<double>(), tau, 1e-15 * tau);
   EXPECT_DOUBLE_EQ(manifest["units"]["thickness_m"].get<double>(), 2e-4);  // default: sigma
   // The resolved scenario keeps [units], so a rerun of it is labelled the same.
-  EXPECT_NE(slurp(dir.file("run/scenario.resolved.toml")).find("[units]\nsigma = 0.0002"),
+  EXPECT_NE(read_text(dir.file("run/scenario.resolved.toml")).find("[units]\nsigma = 0.0002"),
             std::string::npos);
 
   // Without [units]: no SI column, no units record.
@@ -177,7 +180,7 @@ mass = 4e-8
   std::ifstream plain(dir.file("plain/thermo.csv"));
   std::getline(plain, header);
   EXPECT_EQ(header.find("time_si"), std::string::npos);
-  EXPECT_FALSE(nlohmann::json::parse(slurp(dir.file("plain/manifest.json"))).contains("units"));
+  EXPECT_FALSE(nlohmann::json::parse(read_text(dir.file("plain/manifest.json"))).contains("units"));
 }
 
 // Errors found once shapes are known, through every command: exit 2, positioned, nothing

@@ -25,6 +25,8 @@
 namespace macromd {
 namespace {
 
+using testing::read_text;
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::TempDir;
@@ -97,13 +99,6 @@ Packet parse_packet(const std::string& body) {
     p.arrays[a["name"]] = body.substr(start + a["offset"].get<std::size_t>(), bytes);
   }
   return p;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 class ViewServerTest : public ::testing::Test {

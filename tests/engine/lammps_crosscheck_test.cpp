@@ -48,6 +48,7 @@
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/scene/lattice.hpp"
 #include "macromd/scene/velocities.hpp"
+#include "support/read_text.hpp"
 
 namespace macromd {
 namespace {
@@ -235,12 +236,7 @@ std::string lammps_input(const System<D>& system, const EngineSettings& settings
   return in;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 std::vector<std::string> split(const std::string& line) {
   std::istringstream in(line);

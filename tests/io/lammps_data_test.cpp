@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "macromd/core/error.hpp"
+#include "support/read_text.hpp"
 #include "support/temp_dir.hpp"
 
 namespace macromd {
@@ -39,12 +40,7 @@ void write_text(const std::string& path, const std::string& text) {
   ASSERT_TRUE(out.good()) << "cannot write " << path;
 }
 
-[[nodiscard]] std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 [[nodiscard]] std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 

@@ -23,6 +23,7 @@
 
 #include "macromd/core/system.hpp"
 #include "macromd/engine/simulation.hpp"
+#include "support/read_text.hpp"
 #include "support/temp_dir.hpp"
 #include "support/test_systems.hpp"
 
@@ -36,12 +37,7 @@ class TempDir : public testing::TempDir {
   TempDir() : testing::TempDir("macromd_traj") {}
 };
 
-[[nodiscard]] inline std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using macromd::testing::read_text;
 
 // ---- Systems ----
 

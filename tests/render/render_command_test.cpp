@@ -11,7 +11,7 @@
 #include "macromd/render/frame_renderer.hpp"
 #include "macromd/render/snapshot_observer.hpp"
 #include "render/render_test_support.hpp"
-#include "support/cli_run.hpp"
+#include "support/run_macromd.hpp"
 
 namespace macromd {
 namespace {

@@ -18,18 +18,12 @@
 #include "macromd/scenario/parse.hpp"
 #include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/toml_reader.hpp"
-#include "support/cli_run.hpp"
+#include "support/run_macromd.hpp"
 
 namespace macromd {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::read_text;
 
 // The names in the first column of every table whose header starts with `| key |`, between the
 // heading that starts with `heading` and the next heading. A row may name several keys
@@ -90,7 +84,7 @@ TEST(Schema, DocsListEveryKeyAndNoOther) {
     }
   }
   for (const auto& [place, keys] : expected) {
-    const std::string doc = slurp(std::string(MACROMD_SOURCE_DIR) + "/" + place.first);
+    const std::string doc = read_text(std::string(MACROMD_SOURCE_DIR) + "/" + place.first);
     const std::set<std::string> documented = documented_keys(doc, place.second);
     for (const std::string& key : keys)
       EXPECT_TRUE(documented.contains(key))
@@ -344,7 +338,7 @@ TEST(KeysCommand, ListsKeysOfAPrefixAndRefusesAnUnknownOne) {
 // The table of wall kinds in docs/scenario.md (the rows after "| kind | energy | use |") lists
 // each kind of force/wall_kinds.hpp once, with the registry's formula, and no other kind.
 TEST(Schema, WallKindsTableIsTheRegistry) {
-  const std::string doc = slurp(std::string(MACROMD_SOURCE_DIR) + "/docs/scenario.md");
+  const std::string doc = read_text(std::string(MACROMD_SOURCE_DIR) + "/docs/scenario.md");
   std::istringstream in(doc);
   std::string line;
   while (std::getline(in, line) && line.rfind("| kind | energy | use |", 0) != 0) {

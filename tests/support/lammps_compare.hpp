@@ -15,18 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "support/read_text.hpp"
+
 namespace macromd::testing_lammps {
 
 namespace fs = std::filesystem;
 
 using Columns = std::map<std::string, std::vector<double>>;
 
-inline std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using macromd::testing::read_text;
 
 inline int shell(const std::string& command) { return std::system(command.c_str()); }
 

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include "support/read_text.hpp"
+
 namespace macromd::testing {
 
 struct Result {
@@ -14,9 +16,8 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-inline Result run_macromd(const std::string& arguments, int threads = 1) {
-  const std::string command = "OMP_NUM_THREADS=" + std::to_string(threads) + " " + MACROMD_BINARY +
-                              " " + arguments + " 2>&1";
+// `command` run by the shell, its output captured.
+inline Result run_shell(const std::string& command) {
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -25,6 +26,17 @@ inline Result run_macromd(const std::string& arguments, int threads = 1) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+inline Result run_macromd(const std::string& arguments, int threads = 1) {
+  return run_shell("OMP_NUM_THREADS=" + std::to_string(threads) + " " + MACROMD_BINARY + " " +
+                   arguments + " 2>&1");
+}
+
+// The same, with `directory` as the working directory (relative paths in `arguments` from it).
+inline Result run_macromd_in(const std::string& directory, const std::string& arguments) {
+  return run_shell("cd '" + directory + "' && OMP_NUM_THREADS=1 " + MACROMD_BINARY + " " +
+                   arguments + " 2>&1");
 }
 
 }  // namespace macromd::testing
