@@ -195,6 +195,46 @@ TEST_F(RenderCommand, AllFramesAndAMovie) {
   EXPECT_GT(fs::file_size(run_ + "/render/movie.mp4"), 0u);
 }
 
+// The row of the plot with the most pixels of the walls' line colour (render/overlay_drawing).
+int wall_row(const testing::PngImage& image) {
+  const PixelRect plot = plot_area(image.width, image.height);
+  const std::uint32_t line = 0xff1f1f1fu;  // 0.12 grey
+  int best = -1, best_count = 0;
+  for (int y = 0; y < image.height; ++y) {
+    int count = 0;
+    for (int x = 0; x < image.width; ++x)
+      count +=
+          plot.contains(x + 0.5, y + 0.5) && testing::color_difference(image.at(x, y), line) <= 3;
+    if (count > best_count) best = y, best_count = count;
+  }
+  EXPECT_GT(best_count, image.width / 2) << "no wall line across the plot";
+  return best;
+}
+
+// A ceiling that moves down 1 sigma in its first 10 steps and then stops: `macromd render` draws
+// it where the run had it at each frame (frames at steps 0, 10, 20).
+TEST_F(RenderCommand, DrawsEachWallWhereItStoodAtTheFrame) {
+  std::string text = kScenario;
+  text.insert(text.find("dimension = 2\n") + 14, "timestep = 0.005\n");
+  text +=
+      "[[wall]]\nname = \"lid\"\naxis = \"y\"\nposition = 23.0\nside = \"hi\"\n"
+      "kind = \"reflecting\"\nvelocity = -20.0\nstop = 0.05\n";
+  std::ofstream(dir_.file("lid.toml")) << text;
+  const std::string run = dir_.file("lid");
+  ASSERT_EQ(run_macromd("run " + dir_.file("lid.toml") + " --out " + run + " --quiet").status, 0);
+  const auto r = run_macromd("render " + run + " --all --no-movie --size 640x400");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto first = testing::read_png(run + "/render/frame_000000000.png");
+  const auto middle = testing::read_png(run + "/render/frame_000000010.png");
+  const auto last = testing::read_png(run + "/render/frame_000000020.png");
+  ASSERT_TRUE(first.ok && middle.ok && last.ok);
+  const Blob slab = blob_of(last, pack(categorical_color(0)));
+  const double per_sigma = (slab.x_hi - slab.x_lo) / 12.9;
+  // y is down in the picture: the lid 1 sigma lower is per_sigma rows further down.
+  EXPECT_NEAR(wall_row(middle) - wall_row(first), per_sigma, 1.5);
+  EXPECT_EQ(wall_row(last), wall_row(middle)) << "the lid stopped at t = 0.05";
+}
+
 TEST(RenderCommandHelp, ListsItsOptions) {
   const auto r = run_macromd("render --help");
   EXPECT_EQ(r.status, 0) << r.output;

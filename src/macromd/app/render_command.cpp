@@ -1,7 +1,8 @@
 // `macromd render RUN_DIR`: pictures of a finished run from the trajectory it wrote, so that a
 // user can re-colour, resize or re-frame without running again (docs/rendering.md). The run's
 // scenario.resolved.toml gives the box, the species (sizes, names, masses), the bodies (tools
-// and fixed groups drawn grey) and the defaults of its first [[output.image]]; the extended XYZ
+// and fixed groups drawn grey), the analytic walls (drawn where they stood at each frame) and the
+// defaults of its first [[output.image]]; the extended XYZ
 // (or LAMMPS dump, or VTU) trajectory gives the particles. Frames are drawn by the same
 // FrameRenderer as during a run.
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "macromd/io/lammps_dump_reader.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/io/vtu_reader.hpp"
+#include "macromd/observe/overlays.hpp"
 #include "macromd/render/movie.hpp"
 #include "macromd/render/snapshot_observer.hpp"
 #include "macromd/scenario/parse.hpp"
@@ -38,6 +40,36 @@ struct Trajectory {
 
 // The trajectory the run wrote: its first [[output.trajectory]] in a format read back here
 // (extended XYZ, a LAMMPS dump, or VTU frames listed by a .pvd).
+// Where the scenario's [[wall]]s stood after `step` steps, for drawing them over a frame. A wall
+// moves by velocity x timestep in each step that starts inside [start, stop) of a stage that
+// moves tools (integrate/wall_motion.cpp), which is counted here stage by stage.
+Overlays walls_after(const Scenario& scenario, std::int64_t step) {
+  const double dt = scenario.simulation.timestep;
+  const auto first_step_at = [dt](double t) {  // the first k with k dt >= t
+    return static_cast<std::int64_t>(std::ceil(t / dt - 1e-9));
+  };
+  Overlays overlays;
+  for (const WallSection& w : scenario.walls) {
+    double position = w.position;
+    std::int64_t stage_start = 0;
+    for (const StageSection& stage : scenario.stages) {
+      if (stage_start >= step) break;
+      const std::int64_t stage_end = std::min(stage_start + stage.steps, step);
+      if (stage.tools_move) {
+        const std::int64_t from = std::max(stage_start, first_step_at(w.start));
+        const std::int64_t to = w.stop ? std::min(stage_end, first_step_at(*w.stop)) : stage_end;
+        if (to > from) position += w.velocity * dt * static_cast<double>(to - from);
+      }
+      stage_start += stage.steps;
+    }
+    const WallSide side = w.side == "lo"   ? WallSide::kLo
+                          : w.side == "hi" ? WallSide::kHi
+                                           : WallSide::kBoth;
+    overlays.walls.push_back({w.axis, position, side});
+  }
+  return overlays;
+}
+
 Trajectory trajectory_of(const Scenario& scenario, const std::string& run_dir) {
   std::vector<std::string> others;
   for (const OutputSpec& spec : scenario.output.trajectories) {
@@ -390,6 +422,8 @@ int render_command(const RenderOptions& o) {
     const auto step = static_cast<std::int64_t>(info_number(frames[k], "Step", k));
     in.title = frame_title(settings.title.empty() ? scenario.simulation.name : settings.title, step,
                            info_number(frames[k], "Time", 0.0), settings.time_unit_si);
+    const Overlays walls = walls_after(scenario, step);
+    if (!walls.empty()) in.overlays = &walls;
     renderer.render(in);
     const std::string file = (out / SnapshotObserver<2>::frame_name(step)).string();
     renderer.write_png(file);
