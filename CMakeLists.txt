@@ -30,7 +30,8 @@ find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-# H5MD trajectories (io/h5md_file.cpp is the only user of the HDF5 C API).
+# H5MD trajectories (io/h5md_file.cpp and io/h5md_reader.cpp are the only users of the HDF5 C
+# API).
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 # The HTTP server of `macromd view` (app/view/ is the only user).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)

@@ -267,10 +267,36 @@ def _h5md_frames(path):
     return frames
 
 
+def _whole_extxyz_frames(text):
+    """`text` up to the end of its last whole frame (a count line, a comment line and that many
+    atom lines, each ended by a newline): a file being written may end inside a frame."""
+    lines = text.split("\n")
+    at, end = 0, 0
+    while at < len(lines) - 1:  # the last element follows the last newline: never a whole line
+        if not lines[at].strip():
+            break
+        try:
+            n = int(lines[at].split()[0])
+        except ValueError:
+            break
+        if at + 2 + n > len(lines) - 1:
+            break
+        at += 2 + n
+        end = at
+    return "".join(line + "\n" for line in lines[:end])
+
+
 def _extxyz_frames(path):
+    import io
     from ase.io import read
+    with open(path, "r", encoding="utf-8") as f:
+        text = f.read()
+    if path.endswith(".part"):
+        text = _whole_extxyz_frames(text)
+    if not text:
+        return []
     frames = []
-    for k, atoms in enumerate(read(path, index=":", format="extxyz")):
+    for k, atoms in enumerate(read(io.StringIO(text), index=":", format="extxyz")):
         info = atoms.info
         ids = atoms.arrays.get("id", np.arange(1, len(atoms) + 1))
         velocities = atoms.arrays.get("velo")

@@ -170,14 +170,77 @@ run 200
 write_dump all custom final.dump id x y z ix iy modify sort id format float %.17g
 )";
 
+// 3D: an fcc crystal made by create_atoms box, its types changed in order (set type, then set
+// region with a region in box units, then set atom), masses by `mass *` then one type, two
+// halves driven into each other, a pinned set of atoms taken out of the mobile group by
+// subtract, pair_style hybrid with zero between the two kinds, two run commands, a dump, and
+// variables of every translated kind (index overridden by -var, string as $s, equal).
+constexpr const char* kCrystal3d = R"(variable steps index 30
+variable s string fcc
+variable rho equal 0.9
+variable n index 50
+units lj
+dimension 3
+boundary p p p
+atom_style atomic
+lattice $s ${rho}
+region box block 0 4 0 4 0 4
+create_box 3 box
+create_atoms 1 box
+set type 1 type 2
+region left block INF 3.1 INF INF INF INF units box
+set region left type 1
+set atom 1:30 type 3
+mass * 1.0
+mass 2 1.5
+pair_style hybrid lj/cut 2.5 zero 2.5
+pair_coeff 1 1 lj/cut 1.0 1.0
+pair_coeff 2 2 lj/cut 0.8 1.05 2.2
+pair_coeff 1 2 zero
+pair_coeff 3 3 lj/cut 1.0 1.0
+pair_coeff 1 3 lj/cut 1.2 1.0
+pair_coeff 2 3 lj/cut 0.9 1.02
+pair_modify shift yes
+neighbor 0.3 bin
+neigh_modify delay 0 every 1 check yes
+group left region left
+group pinned type 3
+group lmob subtract left pinned
+group rmob subtract all left pinned
+group mobile subtract all pinned
+velocity lmob set 0.6 0.1 0 units box
+velocity rmob set -0.6 0 0.2 units box
+fix 1 mobile nve
+fix 2 pinned setforce 0 0 0
+timestep 0.004
+thermo 1
+thermo_style custom step temp press pe ke
+thermo_modify norm yes format float %.17g
+dump d1 all custom 25 traj.dump id type x y z
+dump_modify d1 sort id format float %.17g
+run ${steps}
+run $n
+write_dump all custom final.dump id x y z modify sort id format float %.17g
+)";
+
 // Runs `run.in` in `dir` with lmp and, translated, with macromd; compares every step and the
-// final positions by id.
-void expect_agreement(const fs::path& dir, std::size_t steps, std::size_t atoms) {
-  ASSERT_TRUE(run_lmp(dir, "run.in", "run.log"))
+// final positions by id. `variables` (NAME=VALUE) go to lmp as -var and to from-lammps as --var.
+void expect_agreement(const fs::path& dir, std::size_t steps, std::size_t atoms,
+                      const std::vector<std::string>& variables = {}) {
+  std::string lmp_vars, our_vars;
+  for (const std::string& v : variables) {
+    const std::size_t eq = v.find('=');
+    lmp_vars += fmt::format(" -var {} {}", v.substr(0, eq), v.substr(eq + 1));
+    our_vars += " --var " + v;
+  }
+  ASSERT_EQ(shell(fmt::format("cd {} && lmp -in run.in{} -log run.log -screen none > run.log.out "
+                              "2>&1",
+                              dir.string(), lmp_vars)),
+            0)
       << "lmp failed or is missing (install the Debian package lammps): "
       << read_text(dir / "run.log.out");
-  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps run.in --out run.toml 2> translate.err",
-                              dir.string(), MACROMD_BINARY)),
+  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps run.in{} --out run.toml 2> translate.err",
+                              dir.string(), MACROMD_BINARY, our_vars)),
             0)
       << read_text(dir / "translate.err");
   ASSERT_EQ(shell(fmt::format("cd {} && OMP_NUM_THREADS=1 {} run --quiet run.toml --out out > "
@@ -235,6 +298,42 @@ TEST(FromLammpsInputs, BondedSheetWithGravityDragAndPinnedRowMatchesLammps) {
   EXPECT_NE(read_text(dir / "run.toml").find("bond_types = { \"1\" = { stiffness = 100.0"),
             std::string::npos)
       << "bond_coeff 1 50.0 1.0 is k = 2 K = 100";
+  fs::remove_all(dir);
+}
+
+TEST(FromLammpsInputs, Crystal3dWithSetOrderSubtractZeroPairsTwoRunsAndVariablesMatchesLammps) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_3d");
+  std::ofstream(dir / "run.in") << kCrystal3d;
+  // -var steps 50 wins over the script's index 30: two runs of 50.
+  expect_agreement(dir, 100, 256, {"steps=50"});
+  const std::string scenario = read_text(dir / "run.toml");
+  EXPECT_NE(scenario.find("dimension = 3"), std::string::npos);
+  EXPECT_NE(scenario.find("potential = \"none\""), std::string::npos) << "pair_coeff 1 2 zero";
+  EXPECT_NE(scenario.find("steps = 50\n"), std::string::npos);
+  // The dump every 25 steps: its last frame (step 100) against LAMMPS's, by id.
+  const double worst =
+      worst_distance(dump_by_id(dir / "traj.dump"), dump_by_id(dir / "out/traj.dump"));
+  std::cout << fmt::format("dump every 25, last frame by id: largest distance {:.3g}\n", worst);
+  EXPECT_LE(worst, 1e-7);
+  // The pinned atoms are ids 1-30 (set atom 1:30), and did not move.
+  EXPECT_NE(scenario.find("ids = [[1, 30]]"), std::string::npos) << scenario;
+  fs::remove_all(dir);
+}
+
+TEST(FromLammpsInputs, BondCoeffOfTheScriptWinsOverTheDataFilesBondCoeffs) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_bond_coeff");
+  std::ofstream(dir / "setup.in") << kSheetSetup;
+  ASSERT_TRUE(run_lmp(dir, "setup.in", "setup.log")) << read_text(dir / "setup.log.out");
+  // The data file says K = 50, r0 = 1.0; the run script changes them after read_data.
+  std::string script = kSheetRun;
+  const std::string read = "read_data sheet.data\n";
+  script.replace(script.find(read), read.size(), read + "bond_coeff 1 40.0 0.98\n");
+  std::ofstream(dir / "run.in") << script;
+  expect_agreement(dir, 200, 132);
+  EXPECT_NE(read_text(dir / "run.toml")
+                .find("bond_types = { \"1\" = { stiffness = 80.0, rest_length = 0.98 }"),
+            std::string::npos)
+      << "bond_coeff 1 40.0 0.98 is k = 2 K = 80, r0 = 0.98: " << read_text(dir / "run.toml");
   fs::remove_all(dir);
 }
 

@@ -256,7 +256,18 @@ TEST(FromLammps, CommandsOutsideTheSubsetAreRefusedAtTheirLine) {
       {"units real\n", "bad.in:1:7: units real is not translated"},
       {head + "run ${n}\n", "bad.in:5:5: variable 'n' is not defined"},
       {head + "pair_style lj/cut 2.5\npair_coeff * * 1.0 1.0\nrun 10\n",
-       "the input has no 'pair_modify shift yes'"},
+       "bad.in:5:1: the input has no 'pair_modify shift yes'"},
+      // Found once the whole input is read: at the line that declared the types or the style.
+      {head + "pair_style lj/cut 2.5\npair_coeff 1 1 1.0 1.0\npair_modify shift yes\nrun 10\n",
+       "bad.in:5:1: atom type 2 has no pair_coeff 2 2"},
+      {"units lj\ndimension 2\nlattice sq 0.8\nregion box block 0 3 0 3 -0.5 0.5\n"
+       "create_box 1 box\ncreate_atoms 1 box\npair_style lj/cut 2.5\npair_coeff * * 1 1\n"
+       "pair_modify shift yes\nrun 1\n",
+       "bad.in:5:1: atom type 1 has no mass"},
+      {"units lj\ndimension 2\nlattice sq 0.8\nregion box block 0 3 0 3 -0.5 0.5\n"
+       "create_box 2 box\ncreate_atoms 1 box\nmass * 1.0\npair_style lj/cut 2.5\n"
+       "pair_coeff 1 1 1 1\npair_coeff 2 2 1 1\npair_modify shift yes\nrun 1\n",
+       "bad.in:8:1: types 1 and 2 have no pair_coeff (LAMMPS would mix them"},
   };
   for (const auto& [script, expected] : cases) {
     std::ofstream(dir / "bad.in") << script;

@@ -4,7 +4,8 @@
 //     one data file; a scenario takes its box from the file (`[box] from`) and makes three bodies
 //     of it by type (`import.types`); with thermo_com = "kept" both programs' temperature,
 //     pressure, energies and the per-group kinetic energy (`compute ke`) agree at every one of
-//     100 steps;
+//     100 steps, and so do a body's temperature (`compute temp` of the group; with "removed",
+//     `compute temp/com`), centre of mass (`xcm()`) and its velocity (`vcm()`);
 //   - on a bonded sheet falling onto a Lennard-Jones wall under gravity, pair + bond + wall +
 //     gravity energy is the potential energy at every row, and "extensive" is "per-particle"
 //     times N.
@@ -120,9 +121,17 @@ fix 3 all wall/reflect ylo EDGE yhi EDGE
 fix 4 all enforce2d
 compute keh heavy ke
 compute ket tool ke
+compute th heavy temp
+compute thc heavy temp/com
+variable hcx equal xcm(heavy,x)
+variable hcy equal xcm(heavy,y)
+variable hvx equal vcm(heavy,x)
+variable hvy equal vcm(heavy,y)
+variable tcy equal xcm(tool,y)
+variable tvy equal vcm(tool,y)
 timestep 0.005
 thermo 1
-thermo_style custom step temp press pe ke c_keh c_ket
+thermo_style custom step temp press pe ke c_keh c_ket c_th c_thc v_hcx v_hcy v_hvx v_hvy v_tcy v_tvy
 thermo_modify format float %.17g
 run 100
 )";
@@ -253,6 +262,45 @@ TEST(ThermoConventions, KeptMatchesLammpsTemperaturePressureAndGroupKineticEnerg
   std::ifstream manifest(dir / "run" / "manifest.json");
   const std::string text((std::istreambuf_iterator<char>(manifest)), {});
   EXPECT_NE(text.find("\"com\": \"kept\""), std::string::npos) << text;
+  std::ifstream resolved(dir / "run" / "scenario.resolved.toml");
+  const std::string toml((std::istreambuf_iterator<char>(resolved)), {});
+  EXPECT_NE(toml.find("thermo_com = \"kept\""), std::string::npos) << toml;
+  EXPECT_NE(toml.find("thermo_norm = \"per-particle\""), std::string::npos) << toml;
+
+  // The other per-body columns: the heavy body's temperature against `compute temp` of its
+  // group ("kept") and `compute temp/com` ("removed", a second run of the same scenario), its
+  // centre of mass and velocity against xcm() and vcm(). The box is periodic along x, where
+  // LAMMPS's xcm() unwraps and com_x (stored, wrapped positions) does not: com_x is compared
+  // at step 0 only, before any atom has crossed; y is bounded by the walls.
+  ASSERT_EQ(
+      run_macromd(dir / "kept.toml", dir / "removed", "--set 'output.thermo_com=\"removed\"'"), 0);
+  const Columns removed = read_csv(dir / "removed" / "thermo.csv");
+  ASSERT_EQ(removed.at("step").size(), 101u);
+  const std::vector<std::pair<std::pair<const Columns*, std::string>, std::string>> bodies = {
+      {{&ours, "body.heavy.temperature"}, "c_th"},
+      {{&removed, "body.heavy.temperature"}, "c_thc"},
+      {{&ours, "body.heavy.com_y"}, "v_hcy"},
+      {{&ours, "body.heavy.vcom_x"}, "v_hvx"},
+      {{&ours, "body.heavy.vcom_y"}, "v_hvy"},
+      {{&ours, "body.tool.com_y"}, "v_tcy"},
+      {{&ours, "body.tool.vcom_y"}, "v_tvy"},
+      {{&removed, "body.heavy.kinetic_energy"}, "c_keh"}};
+  for (const auto& [column, lmp_name] : bodies) {
+    const auto& [table, name] = column;
+    // Velocities of the centre of mass can pass near zero: their scale is their largest size.
+    double scale = 0.0;
+    for (double v : lmp.at(lmp_name)) scale = std::max(scale, std::abs(v));
+    double worst = 0.0;
+    for (std::size_t k = 0; k <= 100; ++k)
+      worst = std::max(worst, relative(table->at(name)[k], lmp.at(lmp_name)[k], scale));
+    std::cout << fmt::format("{} ({}) vs LAMMPS {}: largest relative difference {:.3g}\n", name,
+                             table == &ours ? "kept" : "removed", lmp_name, worst);
+    EXPECT_LE(worst, 1e-12) << name << " vs LAMMPS " << lmp_name;
+  }
+  EXPECT_LE(relative(ours.at("body.heavy.com_x")[0], lmp.at("v_hcx")[0], 0.0), 1e-12);
+  // "removed" changes the temperatures, not the dynamics or the energies.
+  EXPECT_EQ(removed.at("potential_energy"), ours.at("potential_energy"));
+  EXPECT_NE(removed.at("body.heavy.temperature")[50], ours.at("body.heavy.temperature")[50]);
   fs::remove_all(dir);
 }
 

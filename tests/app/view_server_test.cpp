@@ -8,19 +8,28 @@
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
+#include <thread>
 
 #include "macromd/app/view/safe_path.hpp"
 #include "macromd/io/extxyz.hpp"
+#include "macromd/io/h5md_reader.hpp"
 #include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
+
+extern char** environ;
 
 namespace macromd {
 namespace {
@@ -99,6 +108,60 @@ Packet parse_packet(const std::string& body) {
   return p;
 }
 
+// A child process whose standard output and error are read through a pipe; killed (by its pid)
+// when it goes out of scope.
+class Child {
+ public:
+  explicit Child(std::vector<std::string> args) {
+    int fds[2];
+    if (pipe(fds) != 0) return;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawnp(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    close(fds[1]);
+    out_ = fds[0];
+  }
+  ~Child() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+    if (out_ >= 0) close(out_);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  // What it printed until `pattern` matched (or `seconds` passed, or it closed its output).
+  std::string wait_for(const std::regex& pattern, int seconds = 20) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+    while (!std::regex_search(text_, pattern) && std::chrono::steady_clock::now() < deadline) {
+      timeval timeout{0, 100000};
+      fd_set set;
+      FD_ZERO(&set);
+      FD_SET(out_, &set);
+      if (select(out_ + 1, &set, nullptr, nullptr, &timeout) <= 0) continue;
+      char buf[4096];
+      const ssize_t got = read(out_, buf, sizeof buf);
+      if (got <= 0) break;
+      text_.append(buf, static_cast<std::size_t>(got));
+    }
+    return text_;
+  }
+  [[nodiscard]] pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+  int out_ = -1;
+  std::string text_;
+};
+
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -130,6 +193,7 @@ class ViewServerTest : public ::testing::Test {
     o.port = 0;
     o.require_token = require_token;
     o.assets = *root_ / "no-assets";
+    o.binary = MACROMD_BINARY;  // "run" starts the real binary, not this test
     auto server = std::make_unique<view::ViewServer>(o);
     server->serve_in_background();
     return server;
@@ -457,6 +521,166 @@ TEST_F(ViewServerTest, EditorValidatesLikeCheckAndSavesOnlyBesideTheOriginal) {
   EXPECT_EQ(read_text(folder / "small-edited.toml"), broken);
   EXPECT_EQ(post(port, "/api/save?name=small.toml", text + "# edited\n").status, 200);
   EXPECT_EQ(read_text(file), text + "# edited\n");
+}
+
+TEST_F(ViewServerTest, H5mdTrajectoryFramesAreTheSameRunsExtxyzFrames) {
+  // The same scenario with an H5MD trajectory only: the run is deterministic, so its frames are
+  // the extended XYZ frames of the suite's run, read independently.
+  TempDir dir;
+  std::string scenario = read_text(fs::path(MACROMD_TEST_DATA) / "data/view/small-run.toml");
+  const std::string extxyz = "format = \"extxyz\"";
+  scenario.replace(scenario.find(extxyz), extxyz.size(), "format = \"h5md\"");
+  std::ofstream(dir.file("h5md.toml")) << scenario;
+  const testing::Result r = testing::run_macromd(
+      fmt::format("run {} --out {} --quiet", dir.file("h5md.toml"), dir.file("run")));
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto server = serve(dir.path() / "run");
+  const int port = server->port();
+  EXPECT_EQ(json::parse(get(port, "/api/meta").body)["run"]["trajectory"]["format"], "h5md");
+  const std::vector<XyzFrame> file = read_extxyz((run() / "trajectory.extxyz").string());
+  const json index = json::parse(get(port, "/api/frames").body);
+  ASSERT_EQ(index["frames"].size(), file.size()) << index.dump();
+  EXPECT_EQ(index["file"], "trajectory.h5");
+  for (const std::size_t k : {std::size_t{0}, std::size_t{3}, file.size() - 1}) {
+    const XyzFrame& x = file[k];
+    EXPECT_EQ(index["frames"][k]["step"], std::stoll(x.info.at("Step")));
+    const Reply reply = get(port, fmt::format("/api/frame/{}", k));
+    ASSERT_EQ(reply.status, 200) << reply.body;
+    const Packet p = parse_packet(reply.body);
+    ASSERT_EQ(p.header["n"], x.n);
+    const auto pos = p.as<float>("position");
+    const auto id = p.as<std::uint32_t>("id");
+    const auto species = p.as<std::uint16_t>("species");
+    const auto body = p.as<std::uint16_t>("body");
+    const auto pe = p.as<float>("column:potential_energy");
+    const auto vy = p.as<float>("column:velocity_y");
+    const XyzColumn& xpos = *x.find("pos");
+    for (std::size_t i = 0; i < x.n; ++i) {
+      for (int d = 0; d < 2; ++d)
+        ASSERT_EQ(pos[3 * i + d], static_cast<float>(xpos.real[3 * i + d])) << i;
+      ASSERT_EQ(pos[3 * i + 2], 0.0f);
+      ASSERT_EQ(id[i], x.find("id")->integer[i]);
+      ASSERT_EQ(species[i], x.find("type_name")->text[i] == "steel" ? 1 : 0);
+      ASSERT_EQ(body[i], x.find("group")->text[i] == "tool" ? 1 : 0);
+      ASSERT_EQ(pe[i], static_cast<float>(x.find("potential_energy")->real[i]));
+      ASSERT_EQ(vy[i], static_cast<float>(x.find("velo")->real[3 * i + 1]));
+    }
+  }
+  EXPECT_EQ(get(port, fmt::format("/api/frame/{}", file.size())).status, 404);
+
+  // A damaged file (its tail cut off) is an error in the page, not a crash.
+  const fs::path h5 = dir.path() / "run" / "trajectory.h5";
+  fs::resize_file(h5, fs::file_size(h5) / 2);
+  const json broken = json::parse(get(port, "/api/frames").body);
+  ASSERT_TRUE(broken.contains("error")) << broken.dump();
+  EXPECT_NE(broken["error"].get<std::string>().find("trajectory.h5"), std::string::npos);
+  EXPECT_EQ(get(port, "/api/meta").status, 200);
+  // Not HDF5 at all.
+  std::ofstream(h5, std::ios::trunc) << "not an HDF5 file\n";
+  const json garbage = json::parse(get(port, "/api/frames").body);
+  EXPECT_NE(garbage.value("error", "").find("cannot open it as an HDF5 file"), std::string::npos)
+      << garbage.dump();
+}
+
+TEST_F(ViewServerTest, AnH5mdFileARunIsWritingIsAnErrorThatSaysWhy) {
+  TempDir dir;
+  std::string scenario = read_text(fs::path(MACROMD_TEST_DATA) / "data/view/small-run.toml");
+  const std::string extxyz = "format = \"extxyz\"";
+  scenario.replace(scenario.find(extxyz), extxyz.size(), "format = \"h5md\"");
+  std::ofstream(dir.file("h5md.toml")) << scenario;
+  ASSERT_EQ(testing::run_macromd(
+                fmt::format("run {} --out {} --quiet", dir.file("h5md.toml"), dir.file("run")))
+                .status,
+            0);
+  // As a live run leaves it: the file under its .part name, held open for writing (here by
+  // h5py, which takes HDF5's lock as macromd's writer does).
+  const fs::path part = dir.path() / "run" / "trajectory.h5.part";
+  fs::rename(dir.path() / "run" / "trajectory.h5", part);
+  Child writer({"/usr/bin/python3", "-c",
+                "import h5py, sys, time\nf = h5py.File(sys.argv[1], 'r+')\nprint('open', "
+                "flush=True)\ntime.sleep(60)\n",
+                part.string()});
+  const std::string said = writer.wait_for(std::regex("open|Error"));
+  ASSERT_NE(said.find("open"), std::string::npos) << said;
+  auto server = serve(dir.path() / "run");
+  const json index = json::parse(get(server->port(), "/api/frames").body);
+  EXPECT_TRUE(index["frames"].empty());
+  EXPECT_NE(index.value("error", "").find("trajectory.h5.part"), std::string::npos) << index.dump();
+  EXPECT_NE(index.value("error", "").find("write extxyz to follow a live run"), std::string::npos)
+      << index.dump();
+}
+
+TEST_F(ViewServerTest, HostBeyondLoopbackWarnsAndNeedsTheTokenFromTheCommandLine) {
+  Child server({MACROMD_BINARY, "view", run().string(), "--host", "0.0.0.0", "--port", "0"});
+  const std::string said = server.wait_for(std::regex(R"(token=[0-9a-f]{32})"));
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(said, m, std::regex(R"(http://0\.0\.0\.0:(\d+)/\?token=([0-9a-f]{32}))")))
+      << said;
+  EXPECT_NE(said.find("warning: serving on 0.0.0.0, reachable from other machines"),
+            std::string::npos)
+      << said;
+  const int port = std::stoi(m[1]);
+  const std::string token = m[2];
+  EXPECT_EQ(get(port, "/api/meta").status, 403);
+  EXPECT_EQ(get(port, "/files/thermo.csv").status, 403);
+  EXPECT_EQ(get(port, "/api/meta?token=" + std::string(32, '0')).status, 403);
+  EXPECT_EQ(get(port, "/api/meta?token=" + token).status, 200);
+  EXPECT_EQ(get(port, "/files/thermo.csv?token=" + token).status, 200);
+  // The default stays loopback: no token, and other hosts' names are refused.
+  Child local({MACROMD_BINARY, "view", run().string(), "--port", "0"});
+  const std::string url = local.wait_for(std::regex(R"(http://127\.0\.0\.1:\d+/\s)"));
+  ASSERT_TRUE(std::regex_search(url, m, std::regex(R"(http://127\.0\.0\.1:(\d+)/\s)"))) << url;
+  EXPECT_EQ(url.find("token="), std::string::npos) << url;
+  EXPECT_EQ(get(std::stoi(m[1]), "/api/meta").status, 200);
+}
+
+TEST_F(ViewServerTest, EditorRefusesSymlinkedNamesAndRunsOnlyIntoItsFoldersNewRunDirectories) {
+  TempDir dir;
+  TempDir elsewhere;
+  const fs::path folder = dir.path() / "scenarios";
+  fs::create_directories(folder);
+  const fs::path file = folder / "small.toml";
+  fs::copy_file(fs::path(MACROMD_TEST_DATA) / "data/view/small-run.toml", file);
+  const std::string text = read_text(file);
+  // Names that are symbolic links out of the folder, to an existing file and to none.
+  std::ofstream(elsewhere.file("target.toml")) << "# elsewhere\n";
+  fs::create_symlink(elsewhere.file("target.toml"), folder / "link.toml");
+  fs::create_symlink(elsewhere.file("missing.toml"), folder / "dangling.toml");
+  // A run directory of the same name that this editor did not make.
+  fs::create_directories(folder / "runs" / "view-small");
+  std::ofstream(folder / "runs" / "view-small" / "mine.txt") << "someone's\n";
+  auto server = serve(file);
+  const int port = server->port();
+  for (const char* name : {"link.toml", "dangling.toml"})
+    EXPECT_EQ(post(port, std::string("/api/save?name=") + name, "x = 1\n").status, 422) << name;
+  EXPECT_EQ(read_text(elsewhere.file("target.toml")), "# elsewhere\n");
+  EXPECT_FALSE(fs::exists(elsewhere.file("missing.toml")));
+
+  // Run: into runs/view-small-2 of the scenario's folder, the existing one left alone; a second
+  // run goes into the directory the first made.
+  const auto run_and_wait = [&] {
+    const Reply started = post(port, "/api/run", "");
+    EXPECT_EQ(started.status, 200) << started.body;
+    const fs::path dir_run = json::parse(started.body)["run_dir"].get<std::string>();
+    json state;
+    for (int k = 0; k < 600; ++k) {
+      state = json::parse(get(port, "/api/run").body);
+      if (!state["running"].get<bool>()) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    EXPECT_EQ(state["exit"], 0) << state.dump();
+    return dir_run;
+  };
+  const fs::path first = run_and_wait();
+  EXPECT_EQ(first, fs::canonical(folder) / "runs" / "view-small-2");
+  EXPECT_TRUE(fs::exists(first / "thermo.csv"));
+  EXPECT_EQ(read_text(folder / "runs" / "view-small" / "mine.txt"), "someone's\n");
+  const fs::path second = run_and_wait();
+  EXPECT_EQ(second, first);
+  // Nothing was written outside the scenario's folder.
+  EXPECT_FALSE(fs::exists(fs::current_path() / "runs" / "view-small-2"));
+  EXPECT_EQ(read_text(file), text);
 }
 
 }  // namespace

@@ -126,6 +126,81 @@ class PartlyWrittenRun(unittest.TestCase):
         finally:
             shutil.rmtree(scratch)
 
+    def test_a_run_killed_while_writing_reads_up_to_its_last_whole_row_and_frame(self):
+        """A real partly written run: the binary is killed (SIGKILL, no chance to tidy up)
+        while it writes thermo.csv.part, trajectory.extxyz.part and trajectory.h5.part."""
+        import signal
+        import subprocess
+        import time
+        scratch = tempfile.mkdtemp()
+        try:
+            with open(SCENARIO) as f:
+                text = f.read()
+            text = text.replace("steps = 200", "steps = 10000000").replace("every = 100",
+                                                                           "every = 20")
+            text = text.replace("thermo = 20", "thermo = 10")
+            scenario = os.path.join(scratch, "long.toml")
+            with open(scenario, "w") as f:
+                f.write(text)
+            out = os.path.join(scratch, "run")
+            child = subprocess.Popen([BINARY, "run", scenario, "--out", out, "--quiet",
+                                      "--threads", "1"])
+            thermo_part = os.path.join(out, "thermo.csv.part")
+            xyz_part = os.path.join(out, "trajectory.extxyz.part")
+            deadline = time.time() + 120
+            while time.time() < deadline and child.poll() is None:
+                try:
+                    with open(thermo_part) as f:
+                        rows = f.read().count("\n") - 1
+                except FileNotFoundError:
+                    rows = 0
+                if rows >= 12:
+                    break
+                time.sleep(0.02)
+            self.assertIsNone(child.poll(), "the run ended before it could be killed")
+            child.send_signal(signal.SIGKILL)
+            child.wait()
+            self.assertTrue(os.path.exists(thermo_part))
+            self.assertTrue(os.path.exists(xyz_part))
+            self.assertFalse(os.path.exists(os.path.join(out, "thermo.csv")))
+
+            run = macromd.open_run(out)
+            self.assertFalse(run.complete)
+            self.assertEqual(run.manifest["status"], "running")
+            t = run.thermo
+            with open(thermo_part) as f:
+                whole = f.read().split("\n")[1:-1]  # rows that end with a newline
+            self.assertEqual(len(t), len([r for r in whole if r]))
+            self.assertGreaterEqual(len(t), 12)
+            np.testing.assert_array_equal(t["step"], np.arange(len(t)) * 10)
+            self.assertTrue(np.all(np.isfinite(t["potential_energy"])))
+
+            frames = run.trajectory(xyz_part)
+            self.assertGreaterEqual(len(frames), 1)
+            self.assertEqual([f.step for f in frames], [20 * k for k in range(len(frames))])
+            for frame in frames:
+                self.assertEqual(frame.positions.shape, frames[0].positions.shape)
+            # The same file cut inside its last frame (as a kill can leave it): the whole
+            # frames before it are read, the cut one is not.
+            with open(xyz_part) as f:
+                xyz = f.read()
+            n = int(xyz.split("\n", 1)[0])
+            frame_lines = n + 2
+            lines = xyz.split("\n")
+            cut_at = frame_lines * (len(frames) - 1) + 2 + n // 2
+            with open(xyz_part, "w") as f:
+                f.write("\n".join(lines[:cut_at]) + "\n" + lines[cut_at][:3])
+            self.assertEqual(len(run.trajectory(xyz_part)), len(frames) - 1)
+
+            # H5MD: read as far as HDF5 can (every frame the writer flushed before the kill).
+            h5 = run.trajectory(os.path.join(out, "trajectory.h5.part"))
+            self.assertGreaterEqual(len(h5), len(frames) - 1)
+            for a, b in zip(h5, frames):
+                self.assertEqual(a.step, b.step)
+                np.testing.assert_allclose(a.positions, b.positions[:, :2], rtol=0, atol=1e-12)
+        finally:
+            shutil.rmtree(scratch)
+
     def test_not_a_run_directory(self):
         with self.assertRaises(FileNotFoundError):
             macromd.open_run(tempfile.gettempdir())

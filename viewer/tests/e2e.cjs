@@ -196,6 +196,54 @@ async function main() {
   await page2.screenshot({ path: path.join(out, '07-canvas2d.png') });
   await page2.close();
 
+  // Where WebGL cannot be had at all (the browser gives no WebGL context), the page falls back
+  // to Canvas 2D by itself, says why, and still draws.
+  const noGl = await context.newPage();
+  await noGl.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+      return /webgl/i.test(type) ? null : original.call(this, type, ...rest);
+    };
+  });
+  await noGl.goto(url);
+  await noGl.waitForFunction(() => window.__macromd.ready && window.__macromd.loadedFrame === 0);
+  const note = await noGl.textContent('#renderer-note');
+  check('without WebGL the page falls back to Canvas 2D', (await noGl.evaluate(() => window.__macromd.renderer)) === 'canvas2d');
+  check('the fallback says WebGL is not available', note.includes('WebGL is not available') && note.includes('Canvas 2D'), note);
+  const drawnNoGl = await countDrawn(noGl);
+  check('the fallback draws the frame', drawnNoGl.drawn > 0.05 * drawnNoGl.total, JSON.stringify(drawnNoGl));
+  await noGl.screenshot({ path: path.join(out, '07b-no-webgl.png') });
+  await noGl.close();
+
+  // A corrupt frame (a word where a coordinate should be) and a trajectory cut inside its last
+  // frame: the page shows the server's error in its banner, the cut frame is not offered, and the
+  // other frames still load.
+  const broken = path.join(work, 'broken');
+  fs.cpSync(path.join(work, 'run'), broken, { recursive: true });
+  const lines = fs.readFileSync(path.join(broken, 'trajectory.extxyz'), 'utf8').split('\n');
+  const n = Number(lines[0]);
+  const atom = 2 * (n + 2) + 2;  // frame 2's first atom line
+  const words = lines[atom].trim().split(/\s+/);
+  const pos = file[2].cols.find(c => c.name === 'pos').offset;
+  words[pos] = 'oops';
+  lines[atom] = words.join(' ');
+  const cut = lines.slice(0, (file.length - 1) * (n + 2) + 2 + Math.floor(n / 2));
+  fs.writeFileSync(path.join(broken, 'trajectory.extxyz'), cut.join('\n') + '\n');
+  const brokenUrl = await serve(broken);
+  const page5 = await context.newPage();
+  await page5.goto(brokenUrl);
+  await page5.waitForFunction(() => window.__macromd.ready && window.__macromd.loadedFrame === 0, null, { timeout: 20000 });
+  check('the cut last frame is not offered', Number(await page5.getAttribute('#frame-slider', 'max')) === file.length - 2);
+  await page5.$eval('#frame-slider', el => { el.value = '2'; el.dispatchEvent(new Event('input')); });
+  await page5.waitForFunction(() => !document.getElementById('error-banner').hidden, null, { timeout: 5000 }).catch(() => {});
+  const banner = await page5.textContent('#error-banner');
+  check('a corrupt frame is an error in the page', (await page5.isVisible('#error-banner')) && banner.includes('trajectory.extxyz (frame 2)'), banner);
+  await page5.screenshot({ path: path.join(out, '07c-corrupt-frame.png') });
+  await page5.$eval('#frame-slider', el => { el.value = '1'; el.dispatchEvent(new Event('input')); });
+  await page5.waitForFunction(() => window.__macromd.loadedFrame === 1 && document.getElementById('error-banner').hidden, null, { timeout: 5000 }).catch(() => {});
+  check('the other frames still load after the error', await page5.evaluate(() => window.__macromd.loadedFrame === 1 && document.getElementById('error-banner').hidden));
+  await page5.close();
+
   // Editor: type an unknown key into line 9 and see the validator's error there.
   fs.mkdirSync(path.join(work, 'scenarios'));
   const scenario = path.join(work, 'scenarios', 'small.toml');

@@ -329,6 +329,22 @@ class Translator {
       c.need(6, "dump ID all atom|custom N FILE ...");
       if (c.words[2].text != "all") c.fail(2, "only dumps of group all are translated");
       dumps_.push_back({c.integer(4), fs::path(c.words[5].text).filename().string()});
+      dump_ids_.insert(c.words[1].text);
+    } else if (n == "dump_modify") {
+      // Only how LAMMPS writes the lines (sort order, number format): macromd's dumps are sorted
+      // by id and written with every digit. Keywords that change what is dumped are refused.
+      c.need(4, "dump_modify ID sort id | format ...");
+      if (!dump_ids_.contains(c.words[1].text))
+        c.fail(1, fmt::format("no dump '{}' before this dump_modify", c.words[1].text));
+      for (std::size_t k = 2; k < c.words.size(); ++k) {
+        const std::string& key = c.words[k].text;
+        if (key == "format") break;  // the rest of the line is the format
+        if (key != "sort")
+          c.fail(k, fmt::format("dump_modify {} is not translated", key),
+                 "only 'sort' and 'format' (how lines are written) are");
+        c.need(k + 2, "dump_modify ID sort id");
+        ++k;
+      }
     } else if (n == "write_dump") {
       c.need(4, "write_dump all atom|custom FILE ...");
       final_dumps_.push_back(fs::path(c.words[3].text).filename().string());
@@ -416,6 +432,7 @@ class Translator {
     data.mass_lines.assign(static_cast<std::size_t>(data.n_types), 0);
     data.atom_style = atom_style_ == "bond" ? "molecular" : atom_style_;
     data_ = std::move(data);
+    data_at_ = c.at(0);
     created_ = true;
     groups_["all"] = {};
   }
@@ -498,6 +515,7 @@ class Translator {
   void pair_style(const Command& c) {
     c.need(2, "pair_style STYLE CUTOFF");
     substyle_cutoffs_.clear();
+    pair_style_at_ = c.at(0);
     hybrid_ = c.words[1].text == "hybrid";
     if (c.words[1].text == "hybrid/overlay")
       c.fail(1, "pair_style hybrid/overlay is not translated: macromd has one potential per pair",
@@ -522,6 +540,7 @@ class Translator {
     if (path.is_relative()) path = fs::path(c.file).parent_path() / path;
     data_path_ = fs::absolute(path).lexically_normal();
     data_ = read_lammps_data(data_path_.string());
+    data_at_ = c.at(0);
     for (int t = 1; t <= data_->n_types; ++t)
       if (data_->masses[static_cast<std::size_t>(t - 1)] > 0)
         masses_[t] = data_->masses[static_cast<std::size_t>(t - 1)];
@@ -701,6 +720,10 @@ class Translator {
   std::array<bool, 3> periodic_{true, true, true};
   fs::path data_path_;
   std::optional<LammpsData> data_;
+  // Where the atom types were declared (read_data or create_box) and the pair style set: the
+  // positions of errors found only once the whole input is read (a type without a mass, a pair
+  // without pair_coeff).
+  SourcePosition data_at_, pair_style_at_;
   std::map<int, double> masses_;
   std::map<std::string, std::set<std::int64_t>> groups_;
   double global_cutoff_ = 0.0;
@@ -713,6 +736,7 @@ class Translator {
   bool norm_ = true;  // the lj-units default
   std::vector<std::int64_t> stages_;
   std::vector<std::pair<std::int64_t, std::string>> dumps_;
+  std::set<std::string> dump_ids_;
   std::vector<std::string> final_dumps_;
 };
 
@@ -743,15 +767,15 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
   const bool all_zero = std::all_of(coeffs_.begin(), coeffs_.end(),
                                     [](const auto& kv) { return kv.second.style == "zero"; });
   if (!shift_ && !all_zero)
-    throw InputError("the input has no 'pair_modify shift yes'", end,
+    throw InputError("the input has no 'pair_modify shift yes'", pair_style_at_,
                      "macromd's pair potentials are shifted to zero at the cutoff; add it to the "
                      "input, or the energies will differ by the shift");
   if (!data_->bonds.empty()) {
     if (!bond_style_)
-      throw InputError("the atoms have bonds but the input has no 'bond_style harmonic'", end);
+      throw InputError("the atoms have bonds but the input has no 'bond_style harmonic'", data_at_);
     if (!special_bonds_)
       throw InputError(
-          "the atoms have bonds but the input has no 'special_bonds lj 0 1 1'", end,
+          "the atoms have bonds but the input has no 'special_bonds lj 0 1 1'", data_at_,
           "LAMMPS's default (lj 0 0 0) also leaves out 1-3 and 1-4 pairs, which macromd does "
           "not: write special_bonds lj 0 1 1");
   }
@@ -915,10 +939,11 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
     const auto m = masses_.find(t);
     if (m == masses_.end())
       throw InputError(fmt::format("atom type {} has no mass (give it in Masses or with mass)", t),
-                       end);
+                       data_at_);
     const auto self = coeffs_.find({t, t});
     if (self == coeffs_.end())
-      throw InputError(fmt::format("atom type {} has no pair_coeff {} {}", t, t, t), end);
+      throw InputError(fmt::format("atom type {} has no pair_coeff {} {}", t, t, t),
+                       pair_style_at_);
     // A species' epsilon and sigma are its own LJ or Mie pair's; 1 for other potentials.
     const bool lj_like = self->second.style == "lj/cut" || self->second.style == "mie/cut";
     out += fmt::format("\n[[species]]\nname = \"type{}\"\nmass = {}\nepsilon = {}\nsigma = {}\n", t,
@@ -932,7 +957,7 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
         throw InputError(fmt::format("types {} and {} have no pair_coeff (LAMMPS would mix them; "
                                      "give it explicitly)",
                                      i, j),
-                         end);
+                         pair_style_at_);
       const PairCoeff& c = p->second;
       out += fmt::format("\n[[pair]]\nspecies = [\"type{}\", \"type{}\"]\n", i, j);
       if (c.style == "lj/cut") {
@@ -981,7 +1006,7 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
         throw InputError(fmt::format("bond type {} has no bond_coeff (nor Bond Coeffs in the data "
                                      "file)",
                                      t),
-                         end);
+                         data_at_);
       bond_types +=
           fmt::format("{}\"{}\" = {{ stiffness = {}, rest_length = {} }}", t > 1 ? ", " : "", t,
                       toml_float(2.0 * kr->first), toml_float(kr->second));

@@ -6,10 +6,10 @@
 // lj/cut, mie/cut, morse, zero and hybrid with pair_coeff and pair_modify shift yes, bond_style
 // harmonic with bond_coeff, special_bonds lj 0 1 1, neighbor/neigh_modify, timestep, fix nve,
 // setforce 0 0 0, move linear, gravity, viscous, langevin (statistically equivalent only),
-// wall/reflect, wall/lj93, enforce2d, thermo, thermo_style, thermo_modify norm, run, dump,
-// write_dump, include, and variables `${name}` / `$x` set by `variable` (index, string, equal
-// with a number) or given on the command line. Every other command is refused at its line,
-// naming it; nothing is dropped silently.
+// wall/reflect, wall/lj93, enforce2d, thermo, thermo_style, thermo_modify norm, run, dump (with
+// dump_modify sort/format), write_dump, include, and variables `${name}` / `$x` set by `variable`
+// (index, string, equal with a number) or given on the command line. Every other command is refused
+// at its line, naming it; nothing is dropped silently.
 //
 // Atoms become bodies by what moves them: a `fix move linear` group is a tool, a `setforce 0 0 0`
 // group (at rest) or atoms no fix integrates are fixed, the rest (integrated by `fix nve`) free.

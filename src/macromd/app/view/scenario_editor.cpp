@@ -152,10 +152,20 @@ fs::path ScenarioEditor::start_run(const fs::path& binary) {
   if (child_ > 0 && !exit_code_) throw InputError("a run is going already");
   const Scenario scenario = load_scenario(last_saved_.string());
   validate_outputs(scenario);
-  run_dir_ = fs::current_path() / "runs" / scenario.simulation.name;
-  std::vector<std::string> args = {
-      binary.string(), "run",    last_saved_.string(), "--out", run_dir_.string(),
-      "--force",       "--quiet"};
+  // The run directory goes in the scenario's folder, under runs/: one this editor made before is
+  // run into again (--force), one it did not make is never touched (the next free name is taken).
+  const fs::path runs = folder_ / "runs";
+  const std::string& name = scenario.simulation.name;
+  fs::path dir = runs / name;
+  std::error_code ec;
+  for (int k = 2; !made_runs_.contains(dir) && fs::exists(fs::symlink_status(dir, ec)); ++k) {
+    if (k > 999) throw InputError(fmt::format("{}: no free run directory name", runs.string()));
+    dir = runs / fmt::format("{}-{}", name, k);
+  }
+  run_dir_ = dir;
+  std::vector<std::string> args = {binary.string(),   "run",    last_saved_.string(), "--out",
+                                   run_dir_.string(), "--quiet"};
+  if (made_runs_.contains(run_dir_)) args.push_back("--force");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -164,6 +174,7 @@ fs::path ScenarioEditor::start_run(const fs::path& binary) {
     throw RunError(fmt::format("cannot start {}", binary.string()));
   child_ = pid;
   exit_code_.reset();
+  made_runs_.insert(run_dir_);
   return run_dir_;
 }
 

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace macromd::view {
@@ -30,9 +31,10 @@ class ScenarioEditor {
   // (a plain name ending in .toml that does not exist yet). InputError for anything else.
   // Returns the path written.
   std::filesystem::path save(const std::string& name, const std::string& text);
-  // Starts `macromd run FILE --out RUN --force` on the last saved (or opened) file, where RUN is
-  // runs/<simulation.name> under the current directory; returns RUN. InputError if a run is
-  // going or the file does not validate.
+  // Starts `macromd run FILE --out RUN` on the last saved (or opened) file, where RUN is
+  // runs/<simulation.name> in the scenario's folder, or runs/<name>-2, -3, ... when that exists
+  // and this editor did not make it (a run directory it made is run into again, with --force);
+  // returns RUN. InputError if a run is going or the file does not validate.
   std::filesystem::path start_run(const std::filesystem::path& binary);
   // {"running": bool, "exit": code or null, "run_dir"}.
   [[nodiscard]] nlohmann::json run_status();
@@ -44,6 +46,7 @@ class ScenarioEditor {
   pid_t child_ = -1;
   std::optional<int> exit_code_;
   std::filesystem::path run_dir_;
+  std::set<std::filesystem::path> made_runs_;  // run directories this editor's runs created
 };
 
 }  // namespace macromd::view

@@ -8,10 +8,13 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "macromd/core/error.hpp"
 #include "macromd/io/extxyz.hpp"
+#include "macromd/io/h5md_reader.hpp"
 #include "macromd/io/lammps_dump_reader.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/io/vtu_reader.hpp"
@@ -374,22 +377,110 @@ class VtuSource final : public TrajectorySource {
   std::size_t steps_known_ = 0;
 };
 
+// An H5MD file (io/h5md_reader.hpp): re-indexed when it changes; a frame read on demand. Slots
+// of particles lost before a frame (id -1) are left out of it.
+class H5mdSource final : public TrajectorySource {
+ public:
+  H5mdSource(fs::path run, fs::path finished, const Scenario& scenario)
+      : run_(std::move(run)), finished_(std::move(finished)), scenario_(scenario) {}
+
+  void refresh() override {
+    const fs::path path = current_file(finished_);
+    std::error_code ec;
+    const auto time = fs::last_write_time(path, ec);
+    if (ec) return;
+    const auto size = fs::file_size(path, ec);
+    if (reader_ && path == read_path_ && time == seen_ && size == size_) return;
+    reader_.reset();
+    entries_.clear();
+    reader_.emplace(path.string());  // InputError (shown in the page) if HDF5 cannot read it
+    read_path_ = path;
+    seen_ = time;
+    size_ = size;
+    species_.clear();
+    for (const std::string& name : reader_->species_names())
+      species_.push_back(index_of(name, scenario_.species, file(), "species"));
+    bodies_.clear();
+    for (const std::string& name : reader_->group_names())
+      bodies_.push_back(index_of(name, scenario_.bodies, file(), "body"));
+    for (std::size_t k = 0; k < reader_->steps().size(); ++k)
+      entries_.push_back({reader_->steps()[k], reader_->times()[k]});
+  }
+
+  const std::vector<FrameEntry>& frames() const override { return entries_; }
+
+  ViewFrame read(std::size_t k) override {
+    if (!reader_) throw std::out_of_range("the H5MD trajectory is not open");
+    const std::string name = fmt::format("{} (frame {})", file(), k);
+    const H5mdFrame h = reader_->read(k);
+    const int dim = reader_->dimension();
+    std::vector<std::size_t> kept;  // slots of particles present in this frame
+    for (std::size_t s = 0; s < h.id.size(); ++s)
+      if (h.id[s] >= 0) kept.push_back(s);
+    ViewFrame f;
+    f.step = h.step;
+    f.time = h.time;
+    f.n = kept.size();
+    f.position.assign(3 * f.n, 0.0f);
+    f.id.resize(f.n);
+    f.species.resize(f.n);
+    const auto& species = reader_->species();
+    const auto& groups = reader_->groups();
+    if (!groups.empty()) f.body.resize(f.n);
+    for (std::size_t i = 0; i < f.n; ++i) {
+      const std::size_t s = kept[i];
+      for (int d = 0; d < dim; ++d)
+        f.position[3 * i + d] = static_cast<float>(h.position[s * dim + d]);
+      f.id[i] = static_cast<std::uint32_t>(h.id[s]);
+      f.species[i] = species_[checked_index(species[s], species_.size(), name, "species")];
+      if (!groups.empty())
+        f.body[i] = bodies_[checked_index(groups[s], bodies_.size(), name, "body")];
+    }
+    for (const H5mdColumn& c : h.columns) {
+      std::vector<double> values(f.n * static_cast<std::size_t>(c.width));
+      for (std::size_t i = 0; i < f.n; ++i)
+        for (int w = 0; w < c.width; ++w) values[i * c.width + w] = c.values[kept[i] * c.width + w];
+      // H5MD holds a 2D run's vectors with 2 components: named x, y as the other formats'.
+      add_components(f, c.name, c.width, values, scenario_.simulation.dimension);
+    }
+    finish_frame(f, name);
+    return f;
+  }
+
+  std::string format() const override { return "h5md"; }
+  std::string file() const override { return fs::relative(current_file(finished_), run_).string(); }
+
+ private:
+  fs::path run_, finished_, read_path_;
+  const Scenario& scenario_;
+  std::optional<H5mdReader> reader_;
+  fs::file_time_type seen_{};
+  std::uintmax_t size_ = 0;
+  std::vector<std::uint16_t> species_, bodies_;  // the file's name indices -> the scenario's
+  std::vector<FrameEntry> entries_;
+};
+
 }  // namespace
 
 std::unique_ptr<TrajectorySource> open_trajectory(const fs::path& run, const Scenario& scenario,
                                                   std::string& why) {
+  // The first text or VTU trajectory (they can be followed while the run writes them), else the
+  // first H5MD one (read once the run has closed it).
   std::vector<std::string> others;
+  const OutputSpec* h5md = nullptr;
   for (const OutputSpec& spec : scenario.output.trajectories) {
     const fs::path path = run / trajectory_file(spec);
     if (spec.format == "extxyz") return std::make_unique<ExtxyzSource>(run, path, scenario);
     if (spec.format == "lammps-dump") return std::make_unique<DumpSource>(run, path, scenario);
     if (spec.format == "vtu") return std::make_unique<VtuSource>(run, path, scenario);
+    if (spec.format == "h5md" && !h5md) h5md = &spec;
     others.push_back(spec.format);
   }
+  if (h5md) return std::make_unique<H5mdSource>(run, run / trajectory_file(*h5md), scenario);
   why = others.empty() ? "the run wrote no trajectory"
                        : fmt::format(
                              "the run wrote only {} trajectories; the viewer reads "
-                             "extxyz, lammps-dump and vtu",
+                             "extxyz, lammps-dump, vtu and h5md",
                              fmt::join(others, ", "));
   return nullptr;
 }

@@ -7,8 +7,11 @@
 //   lammps-dump  trajectory.dump (or .part): read whole with read_lammps_dump when the file
 //                changed, the .part cut at its last complete frame first
 //   vtu          trajectory.pvd: the listed .vtu files, each read on demand (read_vtu)
-// H5MD is not read here (live reading would need HDF5's SWMR mode): a run that wrote only H5MD
-// shows its thermo and fields but no particles.
+//   h5md         trajectory.h5 (io/h5md_reader): re-indexed when it changes, one frame read on
+//                demand. Only a closed file can be read: a live run holds a lock on its .part
+//                (macromd does not write HDF5's single-writer/multiple-reader mode), and the
+//                page says so; a killed run's .part is read as far as HDF5 can.
+// A text or VTU trajectory is preferred to an H5MD one when the run wrote both.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -39,8 +42,8 @@ class TrajectorySource {
   [[nodiscard]] virtual std::string file() const = 0;  // relative to the run directory
 };
 
-// The source of the run's first extxyz, lammps-dump or vtu trajectory, or nullptr when it wrote
-// none (`why` says so).
+// The source of the run's first extxyz, lammps-dump or vtu trajectory, else its first h5md one,
+// or nullptr when it wrote none (`why` says so).
 [[nodiscard]] std::unique_ptr<TrajectorySource> open_trajectory(const std::filesystem::path& run,
                                                                 const Scenario& scenario,
                                                                 std::string& why);
