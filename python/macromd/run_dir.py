@@ -259,7 +259,13 @@ def _h5md_frames(path):
         species = part["species"][()] if "species" in part else None
         lo = f["parameters/macromd"].attrs["box_lo"]
         edges = part["box/edges/value"][()]
-        for k in range(pos["value"].shape[0]):
+        # A frame counts when every series holds it: a writer stopped mid-frame (a killed run's
+        # .part) may have appended some of them only.
+        series = [pos["value"], pos["step"], pos["time"], part["id/value"],
+                  part["box/edges/value"]]
+        if "velocity" in part:
+            series.append(part["velocity/value"])
+        for k in range(min(s.shape[0] for s in series)):
             velocities = part["velocity/value"][k] if "velocity" in part else None
             box = (np.array(lo), np.array(lo) + np.diag(edges[k]))
             frames.append(Frame(int(pos["step"][k]), float(pos["time"][k]),

@@ -222,6 +222,31 @@ struct BadInput {
   std::string expected;
 };
 
+TEST(FromLammps, FixEnergyThatLammpsLeavesOutIsWarnedAboutAtTheFix) {
+  // kRun without its `fix_modify 5 energy yes`: LAMMPS's pe would then leave gravity out.
+  const fs::path dir = fresh_dir("macromd_from_lammps_fix_modify");
+  std::string run = kRun;
+  const std::string modify = "fix_modify 5 energy yes\n";
+  run.erase(run.find(modify), modify.size());
+  std::ofstream(dir / "run.in") << run;
+  std::ofstream(dir / "pairs.in") << kPairs;
+  std::ofstream(dir / "setup.in") << kSetup;
+  ASSERT_EQ(shell(fmt::format("cd {} && lmp -in setup.in -log setup.log -screen none > /dev/null "
+                              "2>&1",
+                              dir.string())),
+            0);
+  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps run.in --out run.toml 2> err.txt",
+                              dir.string(), MACROMD_BINARY)),
+            0)
+      << read_text(dir / "err.txt");
+  const std::string err = read_text(dir / "err.txt");
+  EXPECT_NE(err.find("run.in:19: warning: fix 5 (gravity): without 'fix_modify 5 energy yes' "
+                     "LAMMPS leaves its energy from pe"),
+            std::string::npos)
+      << err;
+  fs::remove_all(dir);
+}
+
 TEST(FromLammps, CommandsOutsideTheSubsetAreRefusedAtTheirLine) {
   const fs::path dir = fresh_dir("macromd_from_lammps_bad");
   std::ofstream(dir / "setup.in") << kSetup;
@@ -253,6 +278,11 @@ TEST(FromLammps, CommandsOutsideTheSubsetAreRefusedAtTheirLine) {
       {"units lj\nregion box block 0 5 0 5 -0.5 0.5\n",
        "bad.in:2:12: a region in lattice units (LAMMPS's default) needs a lattice command first"},
       {head + "velocity all create 1.0 87287\n", "bad.in:5:14: velocity create is not translated"},
+      {head + "fix_modify 9 energy yes\n", "bad.in:5:12: no fix '9' before this fix_modify"},
+      {head + "fix 1 all nve\nfix_modify 1 temp t2\n",
+       "bad.in:6:14: fix_modify temp is not translated"},
+      {head + "dump d all atom 10 x.dump\ndump_modify d every 5\n",
+       "bad.in:6:15: dump_modify every is not translated"},
       {"units real\n", "bad.in:1:7: units real is not translated"},
       {head + "run ${n}\n", "bad.in:5:5: variable 'n' is not defined"},
       {head + "pair_style lj/cut 2.5\npair_coeff * * 1.0 1.0\nrun 10\n",

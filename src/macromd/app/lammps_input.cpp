@@ -1,6 +1,7 @@
 #include "macromd/app/lammps_input.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -303,7 +304,7 @@ class Translator {
     } else if (n == "fix") {
       fix(c);
     } else if (n == "fix_modify") {
-      // energy/virial of walls: macromd always counts them (docs/file-formats.md).
+      fix_modify(c);
     } else if (n == "velocity") {
       velocity(c);
     } else if (n == "thermo") {
@@ -641,6 +642,27 @@ class Translator {
     fixes_.push_back({c, c.words[2].text});
   }
 
+  // fix_modify ID energy yes|no virial yes|no: macromd always counts the energy of its walls and
+  // gravity in potential_energy and the walls' virial in pressure; the choices are kept so that a
+  // fix whose energy or virial LAMMPS leaves out (its default) is warned about.
+  void fix_modify(const Command& c) {
+    c.need(4, "fix_modify ID energy yes|no virial yes|no");
+    const auto fix = std::find_if(fixes_.begin(), fixes_.end(), [&](const Fix& f) {
+      return f.command.words[1].text == c.words[1].text;
+    });
+    if (fix == fixes_.end())
+      c.fail(1, fmt::format("no fix '{}' before this fix_modify", c.words[1].text));
+    for (std::size_t k = 2; k < c.words.size(); k += 2) {
+      const std::string& key = c.words[k].text;
+      if (key != "energy" && key != "virial")
+        c.fail(k, fmt::format("fix_modify {} is not translated", key), "energy and virial are");
+      c.need(k + 2, "fix_modify ID energy yes|no virial yes|no");
+      const std::string& value = c.words[k + 1].text;
+      if (value != "yes" && value != "no") c.fail(k + 1, "expected yes or no");
+      fix_counts_[{c.words[1].text, key}] = value == "yes";
+    }
+  }
+
   void velocity(const Command& c) {
     c.need(3, "velocity GROUP set VX VY VZ");
     if (c.words[2].text == "create") {
@@ -737,6 +759,7 @@ class Translator {
   std::vector<std::int64_t> stages_;
   std::vector<std::pair<std::int64_t, std::string>> dumps_;
   std::set<std::string> dump_ids_;
+  std::map<std::pair<std::string, std::string>, bool> fix_counts_;  // (fix ID, energy|virial)
   std::vector<std::string> final_dumps_;
 };
 
@@ -1070,6 +1093,26 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
         "drag from the whole-step velocity, so from the second run on it differs from macromd "
         "(and from one LAMMPS run of the same length) by O(gamma dt)",
         input, stages_.size()));
+  // LAMMPS leaves a fix's energy out of pe (and a wall's virial out of the pressure) unless
+  // fix_modify says yes; macromd always counts them.
+  for (const Fix& f : fixes_) {
+    const std::string& style = f.command.words[3].text;
+    const std::string& id = f.command.words[1].text;
+    std::vector<std::string> left_out;
+    const auto counted = [&](const char* what) {
+      const auto it = fix_counts_.find({id, what});
+      return it != fix_counts_.end() && it->second;
+    };
+    if ((style == "wall/lj93" || style == "gravity") && !counted("energy"))
+      left_out.push_back("its energy from pe");
+    if (style == "wall/lj93" && !counted("virial")) left_out.push_back("its virial from press");
+    if (!left_out.empty())
+      result.warnings.push_back(fmt::format(
+          "{}:{}: warning: fix {} ({}): without 'fix_modify {} energy yes{}' LAMMPS leaves {}, "
+          "which macromd's potential_energy and pressure include",
+          f.command.file, f.command.line, id, style, id, style == "wall/lj93" ? " virial yes" : "",
+          fmt::join(left_out, " and ")));
+  }
   // fix move gives a tool its velocity at the first step; step 0's thermo counts the atoms'
   // own velocity, which macromd's tool already has.
   for (const Body& b : bodies) {
