@@ -97,7 +97,11 @@ class FinishedRun(unittest.TestCase):
             import pandas  # noqa: F401
         except ImportError:
             self.skipTest("pandas is not installed")
-        self.assertEqual(list(self.rundir.thermo.frame().columns), list(self.rundir.thermo.keys()))
+        frame = self.rundir.thermo.frame()
+        self.assertEqual(list(frame.columns), list(self.rundir.thermo.keys()))
+        self.assertEqual(len(frame), len(self.rundir.thermo))
+        np.testing.assert_array_equal(frame["temperature"].to_numpy(),
+                                      self.rundir.thermo["temperature"])
 
 
 class PartlyWrittenRun(unittest.TestCase):
