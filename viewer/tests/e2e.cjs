@@ -272,6 +272,19 @@ async function main() {
   check('preview counts the particles', Number(await page3.textContent('#preview-total')) === file[0].n);
   await page3.screenshot({ path: path.join(out, '09-editor-preview.png') });
 
+  // Run: saves, starts macromd run into runs/<name> beside the scenario, and switches to the
+  // particle view, which follows the run until its last frame.
+  await page3.click('#run-btn');
+  await page3.waitForFunction(n => window.__macromd.frames.length === n && window.__macromd.loadedFrame >= 0,
+    file.length, { timeout: 60000 }).catch(() => {});
+  const runState = await page3.textContent('#run-state');
+  check('Run starts the run beside the scenario', runState.includes(path.join(work, 'scenarios', 'runs', 'view-small')), runState);
+  check('Run switches to the particle view of the new run',
+    await page3.isVisible('#gl-canvas') && (await page3.evaluate(() => window.__macromd.frames.length)) === file.length &&
+    Number(await page3.getAttribute('#particle-count', 'data-n')) === file[0].n);
+  check('the run wrote its directory there', fs.existsSync(path.join(work, 'scenarios', 'runs', 'view-small', 'trajectory.extxyz')));
+  await page3.screenshot({ path: path.join(out, '10-editor-run.png') });
+
   await context.close();
 }
 
