@@ -41,6 +41,7 @@ region right block 8 INF INF INF INF INF
 set region right type 2
 group low id 1:40
 set group low type 3
+set atom 200*210 type 3
 mass 1 1.0
 mass 2 2.0
 mass 3 0.5
@@ -173,8 +174,10 @@ write_dump all custom final.dump id x y z ix iy modify sort id format float %.17
 // 3D: an fcc crystal made by create_atoms box, its types changed in order (set type, then set
 // region with a region in box units, then set atom), masses by `mass *` then one type, two
 // halves driven into each other, a pinned set of atoms taken out of the mobile group by
-// subtract, pair_style hybrid with zero between the two kinds, two run commands, a dump, and
-// variables of every translated kind (index overridden by -var, string as $s, equal).
+// subtract, pair_style hybrid with zero between the two kinds and pair_coeff ranges (1*2 3, then
+// 2 3 over it), two run commands, a dump, and variables of every translated kind (index
+// overridden by -var, string as $s, equal). The atoms pinned by set atom 1*30 are LAMMPS's
+// creation order's first 30.
 constexpr const char* kCrystal3d = R"(variable steps index 30
 variable s string fcc
 variable rho equal 0.9
@@ -190,7 +193,7 @@ create_atoms 1 box
 set type 1 type 2
 region left block INF 3.1 INF INF INF INF units box
 set region left type 1
-set atom 1:30 type 3
+set atom 1*30 type 3
 mass * 1.0
 mass 2 1.5
 pair_style hybrid lj/cut 2.5 zero 2.5
@@ -198,7 +201,7 @@ pair_coeff 1 1 lj/cut 1.0 1.0
 pair_coeff 2 2 lj/cut 0.8 1.05 2.2
 pair_coeff 1 2 zero
 pair_coeff 3 3 lj/cut 1.0 1.0
-pair_coeff 1 3 lj/cut 1.2 1.0
+pair_coeff 1*2 3 lj/cut 1.2 1.0
 pair_coeff 2 3 lj/cut 0.9 1.02
 pair_modify shift yes
 neighbor 0.3 bin
@@ -315,7 +318,7 @@ TEST(FromLammpsInputs, Crystal3dWithSetOrderSubtractZeroPairsTwoRunsAndVariables
       worst_distance(dump_by_id(dir / "traj.dump"), dump_by_id(dir / "out/traj.dump"));
   std::cout << fmt::format("dump every 25, last frame by id: largest distance {:.3g}\n", worst);
   EXPECT_LE(worst, 1e-7);
-  // The pinned atoms are ids 1-30 (set atom 1:30), and did not move.
+  // The pinned atoms are ids 1-30 (set atom 1*30).
   EXPECT_NE(scenario.find("ids = [[1, 30]]"), std::string::npos) << scenario;
   fs::remove_all(dir);
 }

@@ -279,6 +279,9 @@ TEST(FromLammps, CommandsOutsideTheSubsetAreRefusedAtTheirLine) {
        "bad.in:2:12: a region in lattice units (LAMMPS's default) needs a lattice command first"},
       {head + "velocity all create 1.0 87287\n", "bad.in:5:14: velocity create is not translated"},
       {head + "fix_modify 9 energy yes\n", "bad.in:5:12: no fix '9' before this fix_modify"},
+      // set takes LAMMPS's '*' ranges; group's ':' is refused there, as LAMMPS does.
+      {head + "set atom 1:30 type 2\n", "bad.in:5:10: expected N, *, *N, N* or M*N, got '1:30'"},
+      {head + "mass 5 1.0\n", "bad.in:5:6: type 5 is outside 1..4"},
       {head + "fix 1 all nve\nfix_modify 1 temp t2\n",
        "bad.in:6:14: fix_modify temp is not translated"},
       {head + "dump d all atom 10 x.dump\ndump_modify d every 5\n",

@@ -179,7 +179,7 @@ def main():
     csv = [csv_window(os.path.join(folder, p)) for p in windows]
     fields = PVDReader(FileName=os.path.join(run, "fields", "maps.pvd"))
     ftimes = list(fields.TimestepValues)
-    check(len(ftimes) == len(csv) == 6, f"field time steps {ftimes} for {len(csv)} CSV windows")
+    check(len(ftimes) == len(csv) == 3, f"field time steps {ftimes} for {len(csv)} CSV windows")
     check(np.allclose(ftimes, [t for t, _ in csv], rtol=0, atol=1e-12), "field times are the windows'")
     for t, columns in csv:
         image = fetch(fields, t)

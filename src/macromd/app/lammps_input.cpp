@@ -58,6 +58,24 @@ struct Command {
     if (v != std::floor(v)) fail(k, fmt::format("expected an integer, got '{}'", words[k].text));
     return static_cast<std::int64_t>(v);
   }
+  // A LAMMPS range of types or ids (utils::bounds): N, *, *N, N* or M*N, within 1..`largest`.
+  [[nodiscard]] std::pair<std::int64_t, std::int64_t> bounds(std::size_t k, std::int64_t largest,
+                                                             const char* what) const {
+    need(k + 1, name() + " ...");
+    const std::string& w = words[k].text;
+    const std::size_t star = w.find('*');
+    const auto part = [&](const std::string& text, std::int64_t empty) -> std::int64_t {
+      if (text.empty()) return empty;
+      if (text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
+        fail(k, fmt::format("expected N, *, *N, N* or M*N, got '{}'", w));
+      return std::stoll(text);
+    };
+    const std::int64_t lo = part(star == std::string::npos ? w : w.substr(0, star), 1);
+    const std::int64_t hi = star == std::string::npos ? lo : part(w.substr(star + 1), largest);
+    if (w.empty() || lo < 1 || hi > largest || lo > hi)
+      fail(k, fmt::format("{} {} is outside 1..{}", what, w, largest));
+    return {lo, hi};
+  }
 };
 
 // Commands read from a file (and the files it includes), with variables substituted.
@@ -276,11 +294,8 @@ class Translator {
     } else if (n == "mass") {
       need_data(c);
       c.need(3, "mass TYPE MASS");
-      const bool every = c.words[1].text == "*";
-      const int t = every ? 0 : static_cast<int>(c.integer(1));
-      if (!every && (t < 1 || t > data_->n_types))
-        c.fail(1, fmt::format("type {} is outside 1..{}", t, data_->n_types));
-      for (int u = every ? 1 : t; u <= (every ? data_->n_types : t); ++u) masses_[u] = c.number(2);
+      const auto [lo, hi] = c.bounds(1, data_->n_types, "type");
+      for (auto u = lo; u <= hi; ++u) masses_[static_cast<int>(u)] = c.number(2);
     } else if (n == "group") {
       group(c);
     } else if (n == "pair_style") {
@@ -491,15 +506,13 @@ class Translator {
       for (const LammpsAtom& a : data_->atoms)
         if (block.contains(a.x)) who.insert(a.id);
     } else if (style == "atom" || style == "type") {
-      const std::string& w = c.words[2].text;
-      const std::size_t colon = w.find(':');
-      std::int64_t lo = 0, hi = 0;
-      try {
-        lo = std::stoll(w.substr(0, colon));
-        hi = colon == std::string::npos ? lo : std::stoll(w.substr(colon + 1));
-      } catch (const std::exception&) {
-        c.fail(2, fmt::format("expected I or I:J, got '{}'", w));
+      // LAMMPS's set takes ranges with '*' (1*30), not group's ':'.
+      std::int64_t largest = data_->n_types;
+      if (style == "atom") {
+        largest = 0;
+        for (const LammpsAtom& a : data_->atoms) largest = std::max(largest, a.id);
       }
+      const auto [lo, hi] = c.bounds(2, largest, style == "type" ? "type" : "atom id");
       for (const LammpsAtom& a : data_->atoms) {
         const std::int64_t key = style == "type" ? a.type : a.id;
         if (key >= lo && key <= hi) who.insert(a.id);
@@ -597,11 +610,8 @@ class Translator {
     if (substyle_cutoffs_.empty()) c.fail(0, "pair_coeff before pair_style");
     c.need(3, "pair_coeff I J ...");
     const auto types = [&](std::size_t k) {
-      if (c.words[k].text == "*") return std::pair<int, int>{1, data_->n_types};
-      const int t = static_cast<int>(c.integer(k));
-      if (t < 1 || t > data_->n_types)
-        c.fail(k, fmt::format("type {} is outside 1..{}", t, data_->n_types));
-      return std::pair<int, int>{t, t};
+      const auto [lo, hi] = c.bounds(k, data_->n_types, "type");
+      return std::pair<int, int>{static_cast<int>(lo), static_cast<int>(hi)};
     };
     const auto [i0, i1] = types(1);
     const auto [j0, j1] = types(2);
@@ -625,8 +635,14 @@ class Translator {
       p.cutoff = c.number(k + n);
     }
     if (c.words.size() > k + n + 1) c.fail(k + n + 1, "too many pair_coeff arguments");
+    // As LAMMPS's Pair::coeff: the pairs i <= j of the two ranges (pair_coeff * 2 sets 1-2 and
+    // 2-2, not 2-3); a single I > J is the pair J I (newer LAMMPS reorders it; 2021's refuses).
+    if (i0 == i1 && j0 == j1) {
+      coeffs_[{std::min(i0, j0), std::max(i0, j0)}] = p;
+      return;
+    }
     for (int i = i0; i <= i1; ++i)
-      for (int j = j0; j <= j1; ++j) coeffs_[{std::min(i, j), std::max(i, j)}] = p;
+      for (int j = std::max(j0, i); j <= j1; ++j) coeffs_[{i, j}] = p;
   }
 
   void fix(const Command& c) {
