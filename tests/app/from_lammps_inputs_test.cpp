@@ -269,7 +269,7 @@ void expect_agreement(const fs::path& dir, std::size_t steps, std::size_t atoms,
   const auto theirs = dump_by_id(dir / "final.dump");
   const auto mine = dump_by_id(dir / "out" / "final.dump");
   EXPECT_EQ(theirs.size(), atoms);
-  const double worst = worst_distance(theirs, mine);
+  const double worst = worst_distance(theirs, mine, periodic_lengths(dir / "final.dump"));
   std::cout << fmt::format("final positions by id: largest distance {:.3g}\n", worst);
   EXPECT_LE(worst, 1e-7);
 }
@@ -315,7 +315,8 @@ TEST(FromLammpsInputs, Crystal3dWithSetOrderSubtractZeroPairsTwoRunsAndVariables
   EXPECT_NE(scenario.find("steps = 50\n"), std::string::npos);
   // The dump every 25 steps: its last frame (step 100) against LAMMPS's, by id.
   const double worst =
-      worst_distance(dump_by_id(dir / "traj.dump"), dump_by_id(dir / "out/traj.dump"));
+      worst_distance(dump_by_id(dir / "traj.dump"), dump_by_id(dir / "out/traj.dump"),
+                     periodic_lengths(dir / "traj.dump"));
   std::cout << fmt::format("dump every 25, last frame by id: largest distance {:.3g}\n", worst);
   EXPECT_LE(worst, 1e-7);
   // The pinned atoms are ids 1-30 (set atom 1*30).

@@ -52,6 +52,7 @@ boundary = "reflecting"
 name = "a"
 [[body]]
 name = "row"
+species = "a"
 shape = { type = "rectangle", lo = [2.0, 10.0], hi = [7.5, 10.5] }
 lattice = { type = "square", spacing = 2.0 }
 [[body]]

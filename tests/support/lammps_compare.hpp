@@ -137,6 +137,50 @@ inline double largest_abs(const std::vector<double>& a) {
   return m;
 }
 
+// The box lengths of a LAMMPS text dump's last frame along its periodic axes ("pp" in ITEM: BOX
+// BOUNDS), 0 along the others.
+inline std::array<double, 3> periodic_lengths(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::array<double, 3> out{0.0, 0.0, 0.0};
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: BOX BOUNDS", 0) != 0) continue;
+    std::istringstream flags(line.substr(16));
+    for (int d = 0; d < 3; ++d) {
+      std::string flag;
+      flags >> flag;
+      std::getline(in, line);
+      std::istringstream bounds(line);
+      double lo = 0.0, hi = 0.0;
+      bounds >> lo >> hi;
+      out[static_cast<std::size_t>(d)] = flag == "pp" ? hi - lo : 0.0;
+    }
+  }
+  return out;
+}
+
+// Largest distance between the atoms of two dumps matched by id (inf if the ids differ), as the
+// nearest periodic image along axes of `periodic` length > 0: LAMMPS wraps atoms back into a
+// periodic box only when it rebuilds its neighbour lists, macromd at every step.
+inline double worst_distance(const std::map<std::int64_t, std::array<double, 3>>& a,
+                             const std::map<std::int64_t, std::array<double, 3>>& b,
+                             const std::array<double, 3>& periodic) {
+  if (a.size() != b.size()) return INFINITY;
+  double worst = 0.0;
+  for (const auto& [id, r] : a) {
+    const auto it = b.find(id);
+    if (it == b.end()) return INFINITY;
+    double d2 = 0.0;
+    for (std::size_t d = 0; d < 3; ++d) {
+      double dx = r[d] - it->second[d];
+      if (periodic[d] > 0.0) dx -= periodic[d] * std::round(dx / periodic[d]);
+      d2 += dx * dx;
+    }
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  return worst;
+}
+
 // Largest distance between the atoms of two dumps matched by id (inf if the ids differ).
 inline double worst_distance(const std::map<std::int64_t, std::array<double, 3>>& a,
                              const std::map<std::int64_t, std::array<double, 3>>& b) {
