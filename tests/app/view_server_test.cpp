@@ -26,7 +26,6 @@
 
 #include "macromd/app/view/safe_path.hpp"
 #include "macromd/io/extxyz.hpp"
-#include "macromd/io/h5md_reader.hpp"
 #include "support/run_macromd.hpp"
 #include "support/temp_dir.hpp"
 
@@ -34,6 +33,8 @@ extern char** environ;
 
 namespace macromd {
 namespace {
+
+using testing::read_text;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -162,13 +163,6 @@ class Child {
   int out_ = -1;
   std::string text_;
 };
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class ViewServerTest : public ::testing::Test {
  protected:
