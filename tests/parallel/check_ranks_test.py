@@ -33,8 +33,8 @@ rows = re.findall(r"^\s+(\d+)\s+\((\d+),(\d+)\)\s+(\d+)$", r.stdout, re.M)
 check([(row[1], row[2]) for row in rows] == [("0", "0"), ("1", "0"), ("0", "1"), ("1", "1")],
       f"ranks in grid order: {rows}")
 
-r = run(f"{data}/bonded.toml", "--ranks", "2")
-check(r.returncode == 0 and "on 2 ranks: refused: this scenario uses bonds" in r.stdout,
+r = run(f"{data}/fragments.toml", "--ranks", "2")
+check(r.returncode == 0 and "on 2 ranks: refused: this scenario uses damage" in r.stdout,
       f"a scenario runs on several ranks cannot do is named: {r.stdout}")
 
 r = run(f"{data}/too_small.toml", "--ranks", "4")

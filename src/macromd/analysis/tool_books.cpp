@@ -11,9 +11,9 @@ ToolBooks<D>::ToolBooks(std::vector<char> moving_per_stage)
 }
 
 template <int D>
-void ToolBooks<D>::start(System<D>& system, const StepContext<D>& /*context*/) {
+void ToolBooks<D>::start(System<D>& system, const StepContext<D>& context) {
   ledger_.open(system);
-  ledger_.start(system);
+  ledger_.start(system, *context.ranks);
 }
 
 template <int D>
@@ -29,7 +29,7 @@ void ToolBooks<D>::after_drift(System<D>& system, const StepContext<D>& /*contex
 
 template <int D>
 void ToolBooks<D>::after_force(System<D>& system, const StepContext<D>& context) {
-  if (!ledger_.empty()) ledger_.after_forces(system, context.dt);
+  if (!ledger_.empty()) ledger_.after_forces(system, context.dt, *context.ranks);
 }
 
 template <int D>

@@ -22,6 +22,7 @@ struct RunOptions : CommonOptions {
   bool quiet = false;
   std::string command_line;
   std::string processors;  // --processors PxQ[xR]: the processor grid of a run on several ranks
+  std::int64_t balance_every = 0;  // --balance K: load balance at start and every K steps (0: off)
 };
 
 struct ResumeOptions {  // `macromd resume RUN_DIR` (app/run_command.cpp)

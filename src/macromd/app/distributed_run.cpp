@@ -19,24 +19,12 @@ InputError not_distributed(const std::string& what) {
 
 template <int D>
 void require_distributable(const Simulation<D>& sim) {
-  const System<D>& system = sim.system();
-  if (!system.bonds.empty())
-    throw not_distributed(fmt::format("bonds ({} springs)", system.bonds.size()));
-  if (!system.walls.empty())
-    throw not_distributed(fmt::format("analytic walls ('{}')", system.walls.front().name));
-  for (const Group<D>& g : system.groups)
-    if (g.motion != Motion::kFree)
-      throw not_distributed(fmt::format(
-          "a {} group ('{}')", g.motion == Motion::kFixed ? "fixed" : "kinematic", g.name));
   for (const auto& op : sim.operations()) {
-    // Langevin forces are per particle and keyed by id; the tools' books have nothing to keep
-    // without fixed or kinematic groups. Everything else needs sums over all ranks.
-    if (op->name() == "langevin" || op->name() == "tools") continue;
-    const std::string name(op->name());
-    throw not_distributed(name == "velocity_rescale" ? std::string("a rescaling thermostat")
-                          : name == "explosions"     ? std::string("explosions")
-                          : name == "damage"         ? std::string("damage or fragment outputs")
-                                             : fmt::format("the step operation '{}'", name));
+    // Every other operation either acts per particle (Langevin: keyed by id) or totals its
+    // sums over the ranks (core/rank_sums.hpp: tools' books, walls, rescaling, explosions);
+    // bonds are evaluated on the ranks of their ends (parallel/rank_bonds.hpp).
+    if (op->name() != "damage") continue;
+    throw not_distributed("damage, coordination or fragment outputs");
   }
 }
 

@@ -12,7 +12,7 @@
 namespace macromd {
 
 // Throws InputError naming the first feature of `sim` that a run over several ranks cannot do
-// yet (bonds, walls, fixed or kinematic groups, step operations other than Langevin).
+// yet (damage, coordination and fragment outputs).
 template <int D>
 void require_distributable(const Simulation<D>& sim);
 

@@ -93,6 +93,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--processors", run.processors,
                       "processor grid of a run on several MPI ranks, PxQ or PxQxR (default: the "
                       "grid of least halo surface)");
+  run_cmd
+      ->add_option("--balance", run.balance_every,
+                   "on several MPI ranks: move the sub-domain borders so that the ranks share the "
+                   "particles and pairs evenly, at the start and then every K steps (default: "
+                   "never, equal sub-domains)")
+      ->check(CLI::NonNegativeNumber);
   int check_ranks = 0;
   std::string check_processors;
   check_cmd

@@ -60,6 +60,11 @@ std::string manifest_json(const Manifest& m) {
   if (m.ranks > 1) {
     j["ranks"] = m.ranks;
     j["processors"] = m.processors;
+    if (m.imbalance) {
+      j["imbalance"] = *m.imbalance;
+      j["balance_every"] = m.balance_every;
+      j["balances"] = m.balances;
+    }
   }
   if (!m.timings.empty()) {
     nlohmann::ordered_json t = nlohmann::ordered_json::object();

@@ -43,6 +43,12 @@ struct Manifest {
   // run had more than one.
   int ranks = 1;
   std::string processors;
+  // Of a run on several ranks: max / mean over the ranks of their work seconds over the whole
+  // run (timing.csv has it per thermo interval), the --balance interval and the balances made;
+  // written as "imbalance", "balance_every" and "balances".
+  std::optional<double> imbalance;
+  std::int64_t balance_every = 0;
+  std::int64_t balances = 0;
   // A resumed run (`macromd resume`): the step and checkpoint it continued from, written as
   // "resumed"; steps counts the whole run, wall_seconds and atom_steps_per_second this process.
   std::optional<std::int64_t> resumed_at_step;

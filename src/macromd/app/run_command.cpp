@@ -31,6 +31,7 @@
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/output_start.hpp"
 #include "macromd/io/thermo_log.hpp"
+#include "macromd/io/timing_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
 #include "macromd/render/snapshot_observer.hpp"
 #include "macromd/setup/build_model.hpp"
@@ -179,6 +180,7 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
           scenario.output.checkpoint.origin.of("every"),
           "run on one rank, or without [output.checkpoint] every");
     grid = distribute_simulation(sim, comm, options.processors);
+    sim.set_balance_every(options.balance_every);
   }
   // The last input checks: nothing is written before they pass.
   prepare_from_scenario(sim, scenario);
@@ -282,6 +284,15 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
   for (auto& observer : make_field_outputs<D>(scenario, dir)) sim.add_observer(std::move(observer));
   if (terminal && isatty(fileno(stdout))) thermo->set_table_line_prefix("\r\033[K");
   sim.add_observer(std::move(thermo));
+  // On several ranks, how evenly they share the work (never in thermo.csv, which stays
+  // deterministic).
+  TimingLog<D>* timing = nullptr;
+  if (grid) {
+    auto log = std::make_unique<TimingLog<D>>(scenario.output.thermo, in_dir("timing.csv"), sim);
+    log->set_final_step(last_step);
+    timing = log.get();
+    sim.add_observer(std::move(log));
+  }
 
   Checkpointing<D> checkpoints(scenario.output.checkpoint, dir, scenario_hash(scenario));
   if (resume) {
@@ -356,6 +367,11 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
   manifest.exit_status = status;
   for (int k = 0; k < kPhaseCount; ++k)
     manifest.timings.emplace_back(kPhaseName[k], sim.timings().seconds(static_cast<Phase>(k)));
+  if (timing) {
+    manifest.imbalance = timing->overall_imbalance();
+    manifest.balance_every = options.balance_every;
+    manifest.balances = sim.balances();
+  }
   std::string manifest_problem;  // told after the run's own end, which matters more
   try {
     write_manifest(in_dir("manifest.json"), manifest);

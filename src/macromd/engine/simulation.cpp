@@ -9,6 +9,8 @@
 #include "macromd/core/stop_request.hpp"
 #include "macromd/core/system_state.hpp"
 #include "macromd/domain/periodic_halo.hpp"
+#include "macromd/parallel/load_balance.hpp"
+#include "macromd/parallel/rank_bonds.hpp"
 #include "macromd/parallel/rank_halo.hpp"
 #include "macromd/parallel/rank_migration.hpp"
 
@@ -106,8 +108,49 @@ template <int D>
 void Simulation<D>::distribute(const Communicator& comm, const ProcessorGrid<D>& grid) {
   comm_ = &comm;
   grid_ = grid;
-  domain_.set_migration(std::make_unique<RankMigration<D>>(comm, grid));
-  halo_ = std::make_unique<RankHalo<D>>(comm, grid);
+  auto migration = std::make_unique<RankMigration<D>>(comm, grid);
+  auto halo = std::make_unique<RankHalo<D>>(comm, grid);
+  rank_migration_ = migration.get();
+  rank_halo_ = halo.get();
+  domain_.set_migration(std::move(migration));
+  halo_ = std::move(halo);
+}
+
+template <int D>
+void Simulation<D>::rebalance() {
+  const Particles<D>& p = system_.particles;
+  // The cost of a particle: itself and its pairs in the list of the last build (whose order
+  // the particles still have: the domain step sorts after this).
+  std::vector<std::int64_t> cost(p.n_local(), 1);
+  if (neighbors_.rebuilds() > 0)
+    for (std::size_t i = 0; i < p.n_local(); ++i) cost[i] += neighbors_.count(i);
+  const double range = neighbors_.cutoff() + neighbors_.skin();
+  grid_->set_cuts(balanced_faces(*comm_, *grid_, p, cost, range));
+  rank_migration_->set_grid(*grid_);
+  rank_halo_->set_grid(*grid_);
+  ++balances_;
+  last_balance_step_ = system_.step;
+}
+
+template <int D>
+void Simulation<D>::gather_rank_times() {
+  struct Busy {
+    double seconds;
+    std::int64_t particles;
+  };
+  const Busy mine{timers_.seconds(Phase::kIntegrate) + timers_.seconds(Phase::kNeighbor) +
+                      timers_.seconds(Phase::kForce),
+                  static_cast<std::int64_t>(system_.particles.n_local())};
+  const std::vector<Busy> one{mine};
+  const auto all = comm_->gather(as_bytes_of(one));
+  if (!comm_->root()) return;
+  rank_work_.clear();
+  rank_particles_.clear();
+  for (const auto& bytes : all)
+    for (const Busy& b : records_of<Busy>(bytes)) {
+      rank_work_.push_back(b.seconds);
+      rank_particles_.push_back(b.particles);
+    }
 }
 
 template <int D>
@@ -181,7 +224,8 @@ void Simulation<D>::begin_stage(std::size_t stage) {
 
 template <int D>
 StepContext<D> Simulation<D>::context(bool observed) const {
-  return {integrator_.dt(), settings_.seed, &integrator_, observed};
+  const RankSums* ranks = comm_ ? static_cast<const RankSums*>(comm_) : &kOneRank;
+  return {integrator_.dt(), settings_.seed, &integrator_, observed, ranks};
 }
 
 template <int D>
@@ -213,11 +257,18 @@ void Simulation<D>::rebuild_neighbors() {
   const double range = neighbors_.cutoff() + neighbors_.skin();
   {
     const auto timer = timers_.time(Phase::kDomain);
+    if (comm_ && balance_every_ > 0 &&
+        (balances_ == 0 || system_.step - last_balance_step_ >= balance_every_))
+      rebalance();
     domain_.update(system_);  // finite check, escapes removed, wrap, sort (a new sort epoch)
+    // Every rank's broken bonds broken on all, before the exclusions are made anew.
+    if (comm_ && !system_.bonds.empty())
+      share_broken_bonds(*comm_, system_.bonds, shared_broken_);
   }
   {
     const auto timer = timers_.time(Phase::kHalo);
     halo_->build(system_.particles, system_.box, range);
+    if (comm_ && !system_.bonds.empty()) check_bond_reach(*comm_, system_, range);
   }
   const auto timer = timers_.time(Phase::kNeighbor);
   neighbors_.build(system_);
@@ -253,6 +304,8 @@ void Simulation<D>::compute_forces(bool tally) {
 template <int D>
 void Simulation<D>::notify_gathered(std::int64_t last_step, bool with_state) {
   if (with_state) integrator_.whole_step_velocities(system_, velocity_scratch_);
+  if (!system_.bonds.empty()) share_broken_bonds(*comm_, system_.bonds, shared_broken_);
+  gather_rank_times();
   gather_system(*comm_, system_, velocity_scratch_, gathered_);
   if (TermEnergies* terms = forces_.term_energies(); terms && with_state) {
     std::vector<double> energies;
@@ -344,6 +397,7 @@ void Simulation<D>::run(std::int64_t steps, const std::function<bool()>& pause_a
 template <int D>
 void Simulation<D>::finish() {
   if (comm_) {
+    if (!system_.bonds.empty()) share_broken_bonds(*comm_, system_.bonds, shared_broken_);
     gather_system(*comm_, system_, velocity_scratch_, gathered_);
     for (const auto& o : observers_) o->finish(gathered_.system);
     return;

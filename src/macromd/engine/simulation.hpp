@@ -26,6 +26,8 @@
 #include "macromd/parallel/communicator.hpp"
 #include "macromd/parallel/gather.hpp"
 #include "macromd/parallel/processor_grid.hpp"
+#include "macromd/parallel/rank_halo.hpp"
+#include "macromd/parallel/rank_migration.hpp"
 
 namespace macromd {
 
@@ -67,6 +69,18 @@ class Simulation {
   // on rank 0 only) see the whole system gathered in id order (parallel/gather.hpp).
   void distribute(const Communicator& comm, const ProcessorGrid<D>& grid);
   [[nodiscard]] bool distributed() const { return comm_ != nullptr; }
+  // Load balance of a distributed run (parallel/load_balance.hpp): the grid's faces move at
+  // the first neighbour-list build and then at the first build at least `every` steps after
+  // the last balance; 0 (the default): never, the sub-domains stay equal.
+  void set_balance_every(std::int64_t every) { balance_every_ = every; }
+  [[nodiscard]] std::int64_t balances() const { return balances_; }
+  // This rank's sub-domains (distributed runs; the faces after the last balance).
+  [[nodiscard]] const std::optional<ProcessorGrid<D>>& grid() const { return grid_; }
+  // On rank 0, after each step observers saw: each rank's seconds of work so far (its own
+  // computation: integrate, neighbour and force phases, not the time spent waiting for other
+  // ranks) and its particles, in rank order; empty elsewhere and in a serial run.
+  [[nodiscard]] const std::vector<double>& rank_work_seconds() const { return rank_work_; }
+  [[nodiscard]] const std::vector<std::int64_t>& rank_particles() const { return rank_particles_; }
   // The state a checkpoint keeps, between two steps: the system, the clock's origin, the
   // neighbour list (neighbor/neighbor_list.hpp), every step operation's and every observer's.
   void write_state(StateWriter& out) const;
@@ -108,6 +122,10 @@ class Simulation {
   // The domain, halo and neighbour phases when the list is stale; else the ghosts follow.
   void update_neighbors();
   void rebuild_neighbors();
+  // Moves the grid's faces to balance the ranks' costs (collective; before a domain step).
+  void rebalance();
+  // Every rank's work seconds and particles to rank 0 (collective).
+  void gather_rank_times();
   void compute_forces(bool tally);
   void run_hook(Hook hook, bool observed);
   void notify(std::int64_t last_step, bool with_state);
@@ -130,6 +148,14 @@ class Simulation {
   const Communicator* comm_ = nullptr;  // set by distribute()
   std::optional<ProcessorGrid<D>> grid_;
   GatheredSystem<D> gathered_;  // rank 0's view for observers
+  std::vector<char> shared_broken_;  // per bond: its broken flag is known to every rank
+  RankMigration<D>* rank_migration_ = nullptr;  // the domain's and halo's, for a new grid
+  RankHalo<D>* rank_halo_ = nullptr;
+  std::int64_t balance_every_ = 0;
+  std::int64_t balances_ = 0;
+  std::int64_t last_balance_step_ = 0;
+  std::vector<double> rank_work_;
+  std::vector<std::int64_t> rank_particles_;
 };
 
 // Two particles that start too close, by global id: an InputError that callers who know where

@@ -67,29 +67,79 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
   // the far ghost's id, -1, is no particle's), found by id as an MPI halo would need.
   const std::size_t n_all = p.size();
   ghost_start_.assign(n + 1, 0);
-  for (std::size_t g = n; g < n_all; ++g)
+  foreign_.clear();
+  for (std::size_t g = n; g < n_all; ++g) {
     if (const std::uint32_t src = index_of(p.id[g]); src != IdIndex::kAbsent)
       ++ghost_start_[src + 1];
+    else
+      foreign_.emplace_back(p.id[g], static_cast<std::uint32_t>(g));
+  }
   for (std::size_t i = 0; i < n; ++i) ghost_start_[i + 1] += ghost_start_[i];
   ghosts_.resize(ghost_start_[n]);
   fill_.assign(ghost_start_.begin(), ghost_start_.end() - 1);
   for (std::size_t g = n; g < n_all; ++g)
     if (const std::uint32_t src = index_of(p.id[g]); src != IdIndex::kAbsent)
       ghosts_[fill_[src]++] = static_cast<std::uint32_t>(g);
+  // Ghosts of particles another rank owns (a distributed run's halo), by id: the copies through
+  // which this rank reaches the partners it does not own. Empty in a serial run.
+  std::sort(foreign_.begin(), foreign_.end());
 
-  // Slots: the unbroken bonds with both partners present (not one that left through an open
-  // face), by owned index of a: a counting sort, stable in bond order.
+  const auto distance2 = [&](std::size_t i, std::size_t j) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) r2 += (p.x[d][i] - p.x[d][j]) * (p.x[d][i] - p.x[d][j]);
+    return r2;
+  };
+  // The copy of `id` nearest to particle `from`: the owned one `owned` (if present) and its
+  // ghosts, or else the foreign ghosts of that id; kAbsent when there is none.
+  const auto nearest = [&](std::size_t from, std::int64_t id, std::uint32_t owned) {
+    std::uint32_t best = owned;
+    if (owned != IdIndex::kAbsent) {
+      double best_r2 = distance2(from, owned);
+      for (std::uint32_t m = ghost_start_[owned]; m < ghost_start_[owned + 1]; ++m)
+        if (const double r2 = distance2(from, ghosts_[m]); r2 < best_r2) {
+          best = ghosts_[m];
+          best_r2 = r2;
+        }
+      return best;
+    }
+    double best_r2 = std::numeric_limits<double>::infinity();
+    auto it = std::lower_bound(foreign_.begin(), foreign_.end(),
+                               std::pair<std::int64_t, std::uint32_t>(id, 0));
+    for (; it != foreign_.end() && it->first == id; ++it)
+      if (const double r2 = distance2(from, it->second); r2 < best_r2) {
+        best = it->second;
+        best_r2 = r2;
+      }
+    return best;
+  };
+
+  // Slots: the unbroken bonds with an end this rank owns and a copy of the other end present
+  // (not one that left through an open face; on several ranks, parallel/rank_bonds stops a run
+  // whose partner is alive but beyond the ghost layer), by owned index of a (of b when only b
+  // is owned here): a counting sort, stable in bond order. Per bond, where its a and the copy of
+  // b nearest to a are (a serial run owns a, and b too).
   index_a_.resize(n_bonds);
+  at_a_.resize(n_bonds);
+  at_b_.resize(n_bonds);
   std::vector<std::uint32_t>& first = fill_;
   first.assign(n + 1, 0);
   for (std::size_t k = 0; k < n_bonds; ++k) {
     const Bond& bond = system.bonds[k];
     index_a_[k] = IdIndex::kAbsent;
     if (bond.broken) continue;
-    const std::uint32_t ia = index_of(bond.a);
-    if (ia == IdIndex::kAbsent || index_of(bond.b) == IdIndex::kAbsent) continue;
-    index_a_[k] = ia;
-    ++first[ia + 1];
+    const std::uint32_t ia = index_of(bond.a), ib = index_of(bond.b);
+    if (ia != IdIndex::kAbsent) {
+      at_a_[k] = ia;
+      at_b_[k] = nearest(ia, bond.b, ib);
+    } else if (ib != IdIndex::kAbsent) {
+      at_a_[k] = nearest(ib, bond.a, IdIndex::kAbsent);
+      at_b_[k] = ib;
+    } else {
+      continue;
+    }
+    if (at_a_[k] == IdIndex::kAbsent || at_b_[k] == IdIndex::kAbsent) continue;
+    index_a_[k] = ia != IdIndex::kAbsent ? ia : ib;
+    ++first[index_a_[k] + 1];
   }
   for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
   const std::size_t n_slots = first[n];
@@ -97,31 +147,16 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
   for (auto* c : {&rest_length_, &stiffness_, &damping_, &max_stretch_}) c->resize(n_slots);
   for (auto* c : {&excluded_, &broken_, &broke_}) c->assign(n_slots, 0);
 
-  const auto distance2 = [&](std::size_t i, std::size_t j) {
-    double r2 = 0.0;
-    for (int d = 0; d < D; ++d) r2 += (p.x[d][i] - p.x[d][j]) * (p.x[d][i] - p.x[d][j]);
-    return r2;
-  };
   for (std::size_t k = 0; k < n_bonds; ++k) {
-    const std::uint32_t ia = index_a_[k];
-    if (ia == IdIndex::kAbsent) continue;
+    if (index_a_[k] == IdIndex::kAbsent) continue;
     const Bond& bond = system.bonds[k];
-    const std::uint32_t ib = index_of(bond.b);
-    std::uint32_t best = ib;
-    double best_r2 = distance2(ia, ib);
-    for (std::uint32_t m = ghost_start_[ib]; m < ghost_start_[ib + 1]; ++m) {
-      const double r2 = distance2(ia, ghosts_[m]);
-      if (r2 < best_r2) {
-        best = ghosts_[m];
-        best_r2 = r2;
-      }
-    }
+    const std::uint32_t a_at = at_a_[k], b_at = at_b_[k];
     // Any copy other than the nearest image is more than half a box length away along some
     // periodic axis: then the nearest image is missing from the ghosts (or the bond is longer
     // than half the box).
     for (int d = 0; d < D; ++d) {
       if (!system.box.periodic(d)) continue;
-      const double dx = p.x[d][ia] - p.x[d][best];
+      const double dx = p.x[d][a_at] - p.x[d][b_at];
       if (std::abs(dx) > 0.5 * system.box.length(d))
         throw InstabilityError(fmt::format(
             "the run went unstable at step {}: the bond between particles {} and {} spans "
@@ -131,12 +166,14 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
             system.step, bond.a, bond.b, system.box.length(d) - std::abs(dx), kAxisName[d],
             neighbors.cutoff() + neighbors.skin(), 0.5 * system.box.length(d)));
     }
-    const std::uint32_t s = first[ia]++;
+    const std::uint32_t s = first[index_a_[k]]++;
     index_a_[k] = s;  // from now on: the bond's slot
     bond_[s] = static_cast<std::uint32_t>(k);
-    a_[s] = ia;
-    b_[s] = ib;
-    b_copy_[s] = best;
+    a_[s] = a_at;
+    // The velocity of b: its own where this rank owns it (a ghost's is the same number).
+    const std::uint32_t ib = index_of(bond.b);
+    b_[s] = ib != IdIndex::kAbsent ? ib : b_at;
+    b_copy_[s] = b_at;
     rest_length_[s] = bond.rest_length;
     stiffness_[s] = bond.stiffness;
     damping_[s] = bond.damping;
@@ -146,10 +183,12 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
 
   // Each particle's slots, as a and as b, in bond order: the sums do not depend on the order
   // of the particles.
+  // Only the ends this rank owns sum a bond; an end that is a ghost is summed by its owner,
+  // which evaluates the same bond from its side.
   row_start_.assign(n + 1, 0);
   for (std::size_t s = 0; s < n_slots; ++s) {
-    ++row_start_[a_[s] + 1];
-    ++row_start_[b_[s] + 1];
+    if (a_[s] < n) ++row_start_[a_[s] + 1];
+    if (b_[s] < n) ++row_start_[b_[s] + 1];
   }
   for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
   row_.resize(row_start_[n]);
@@ -157,8 +196,8 @@ void BondForce<D>::refresh(const System<D>& system, const NeighborList<D>& neigh
   for (std::size_t k = 0; k < n_bonds; ++k) {  // in bond order, whatever the indices
     const std::uint32_t s = index_a_[k];
     if (s == IdIndex::kAbsent) continue;
-    row_[fill_[a_[s]]++] = 2 * s;
-    row_[fill_[b_[s]]++] = 2 * s + 1;
+    if (a_[s] < n) row_[fill_[a_[s]]++] = 2 * s;
+    if (b_[s] < n) row_[fill_[b_[s]]++] = 2 * s + 1;
   }
 
   key_epoch_ = p.layout_epoch();

@@ -25,6 +25,15 @@
 // so a bond may cross a periodic face if it is shorter than the ghost layer (cutoff + skin) and
 // than half the box; a bond found longer at a rebuild stops the run (RunError).
 //
+// Several MPI ranks: a rank evaluates every bond with an end it owns, reaching the other end
+// through its ghosts (a ghost from a neighbouring rank carries its source's id, position and
+// velocity), and adds the result to the ends it owns only. A bond across a rank border is thus
+// evaluated on both sides, from the same numbers in the same way (up to the round-off of a
+// periodic shift), each side applying its half of F_a = -F_b; each side decides its breaking,
+// and the engine shares broken flags over the ranks (parallel/rank_bonds) before the list is
+// rebuilt and before observers look. A bond's partner must then be within the ghost layer
+// (cutoff + skin) of a sub-domain border, as across a periodic face.
+//
 // Indices change at every neighbour-list rebuild; whenever they have (a new sort epoch,
 // Particles::layout_epoch) the term maps ids to indices, finds each bond's partner copies, and
 // lays the bonds out in the order of their first particle, with their parameters beside them,
@@ -35,6 +44,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "macromd/core/species.hpp"
@@ -70,10 +80,12 @@ class BondForce final : public ForceTerm<D> {
   // Caches, valid for one layout of the particles (the sort epoch they were made at).
   mutable std::uint64_t key_epoch_ = 0;
   mutable std::size_t key_bonds_ = 0;
-  // Per slot (the unbroken bonds whose partners are both present, ordered by the index of a),
-  // as columns for a vectorised pass: the bond in System::bonds, the owned indices of a and b,
-  // the copy of b nearest to a (b itself or one of its ghosts), the bond's parameters and
-  // state (excluded_: the bond excludes its pair from the neighbour list).
+  // Per slot (the unbroken bonds with an owned end and the other present, ordered by the index
+  // of the owned end), as columns for a vectorised pass: the bond in System::bonds, the
+  // index of a (owned, or on several ranks the ghost copy of a nearest to an owned b), of b for
+  // its velocity (owned, or that ghost), the copy of b nearest to a (b itself or one of its
+  // ghosts), the bond's parameters and state (excluded_: the bond excludes its pair from the
+  // neighbour list).
   mutable std::vector<std::uint32_t> bond_, a_, b_, b_copy_;
   mutable std::vector<double> rest_length_, stiffness_, damping_;
   mutable std::vector<double> max_stretch_;  // break_strain * rest_length (infinite: never)
@@ -83,6 +95,10 @@ class BondForce final : public ForceTerm<D> {
   // Scratch of a refresh, kept for its capacity; index_a_ holds per bond the index of a, then
   // the bond's slot.
   mutable std::vector<std::uint32_t> index_a_, ghost_start_, ghosts_, fill_;
+  // Per bond, where its a and the copy of b nearest to a are; ghosts of particles other ranks
+  // own, as (id, index) sorted by id.
+  mutable std::vector<std::uint32_t> at_a_, at_b_;
+  mutable std::vector<std::pair<std::int64_t, std::uint32_t>> foreign_;
   // Per slot, the force on a, the energy and the virial of the last evaluation.
   mutable std::array<std::vector<double>, D> force_;
   mutable std::vector<double> energy_;

@@ -23,7 +23,7 @@ std::vector<std::size_t> explosion_members(const System<D>& system, const Explos
 
 template <int D>
 std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce<Columns<D>>& whole,
-                    std::uint64_t seed) {
+                    std::uint64_t seed, const RankSums& ranks) {
   auto& p = system.particles;
   const std::vector<std::size_t> members = explosion_members(system, blast);
   std::vector<Vec<D>> w(members.size());
@@ -46,6 +46,14 @@ std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce
       momentum += m * w[k];
       mass += m;
     }
+    if (!ranks.single()) {  // the blast's mean over every rank's members
+      double sums[D + 1];
+      for (int d = 0; d < D; ++d) sums[d] = momentum[d];
+      sums[D] = mass;
+      ranks.sum(sums);
+      for (int d = 0; d < D; ++d) momentum[d] = sums[d];
+      mass = sums[D];
+    }
     for (Vec<D>& wk : w) wk -= momentum * (1.0 / mass);
   }
   double a = 0.0, b = 0.0;
@@ -57,17 +65,25 @@ std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce
       b += m * whole[d][i] * w[k][d];
     }
   }
+  double n_members = static_cast<double>(members.size());
+  if (!ranks.single()) {
+    double sums[3] = {a, b, n_members};
+    ranks.sum(sums);
+    a = sums[0];
+    b = sums[1];
+    n_members = sums[2];
+  }
   if (!(a > 0.0))
     throw RunError(fmt::format(
         "explosion '{}' at step {}: {} free particle(s) in its region, which cannot take its "
         "energy{}",
-        blast.name, system.step, members.size(),
+        blast.name, system.step, static_cast<std::int64_t>(n_members),
         blast.mode == ExplosionMode::kThermal ? " with zero net momentum"
                                               : " (all at the centre)"));
   const double scale = 2.0 * blast.energy / (b + std::sqrt(b * b + 2.0 * a * blast.energy));
   for (std::size_t k = 0; k < members.size(); ++k)
     for (int d = 0; d < D; ++d) p.v[d][members[k]] += scale * w[k][d];
-  return members.size();
+  return static_cast<std::size_t>(n_members);
 }
 
 template <int D>
@@ -81,7 +97,7 @@ void Explosions<D>::end_of_step(System<D>& system, const StepContext<D>& context
       continue;
     }
     context.integrator->whole_step_velocities(system, whole_);
-    explode(system, *it, whole_, context.seed);
+    explode(system, *it, whole_, context.seed, *context.ranks);
     it = pending_.erase(it);
   }
 }
@@ -107,7 +123,9 @@ template class Explosions<2>;
 template class Explosions<3>;
 template std::vector<std::size_t> explosion_members<2>(const System<2>&, const Explosion<2>&);
 template std::vector<std::size_t> explosion_members<3>(const System<3>&, const Explosion<3>&);
-template std::size_t explode<2>(System<2>&, const Explosion<2>&, const Columns<2>&, std::uint64_t);
-template std::size_t explode<3>(System<3>&, const Explosion<3>&, const Columns<3>&, std::uint64_t);
+template std::size_t explode<2>(System<2>&, const Explosion<2>&, const Columns<2>&, std::uint64_t,
+                                const RankSums&);
+template std::size_t explode<3>(System<3>&, const Explosion<3>&, const Columns<3>&, std::uint64_t,
+                                const RankSums&);
 
 }  // namespace macromd

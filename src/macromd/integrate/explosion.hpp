@@ -47,11 +47,13 @@ template <int D>
                                                          const Explosion<D>& blast);
 
 // Applies the blast to the system's half-step velocities, given the whole-step velocities
-// `whole` of the owned particles. Returns how many particles it moved; throws RunError when the
-// region holds no particle that can take the energy.
+// `whole` of the owned particles. Returns how many particles it moved (on every rank); throws
+// RunError when the region holds no particle that can take the energy. On several ranks each
+// rank moves the members it owns, with the sums A, B (and the thermal mode's mean) totalled by
+// `ranks`, so that every rank uses the same scale; the random numbers are keyed by id.
 template <int D>
 std::size_t explode(System<D>& system, const Explosion<D>& blast, const NoDeduce<Columns<D>>& whole,
-                    std::uint64_t seed);
+                    std::uint64_t seed, const RankSums& ranks = kOneRank);
 
 // The run's explosions as a step operation: each is applied once, at the end of the first whole
 // step whose time is not before its own (before observers of that step look), including step 0.

@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "macromd/core/rank_sums.hpp"
 #include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 #include "macromd/integrate/leap_frog.hpp"
@@ -48,6 +49,9 @@ struct StepContext {
   std::uint64_t seed = 1;                   // of the run's random numbers
   const LeapFrog<D>* integrator = nullptr;  // for whole-step velocities
   bool observed = false;                    // an observer is due at the end of this step
+  // Totals over the ranks of a distributed run (core/rank_sums.hpp); one rank: nothing to add.
+  // An operation that sums over particles sums its own and passes the partial sums here.
+  const RankSums* ranks = &kOneRank;
 };
 
 template <int D>

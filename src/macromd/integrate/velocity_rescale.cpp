@@ -8,7 +8,7 @@ namespace macromd {
 
 template <int D>
 void rescale_velocities(System<D>& system, double target_temperature,
-                        const std::vector<char>& groups) {
+                        const std::vector<char>& groups, const RankSums& ranks) {
   auto& p = system.particles;
   const auto selected = [&](std::size_t i) {
     return system.groups[p.group[i]].motion == Motion::kFree &&
@@ -27,6 +27,19 @@ void rescale_velocities(System<D>& system, double target_temperature,
     }
     mass += m;
     ++n_free;
+  }
+  if (!ranks.single()) {
+    // This rank's sums, then the totals (every rank gets the same, so all scale alike).
+    double sums[D + 3];
+    for (int d = 0; d < D; ++d) sums[d] = momentum[d];
+    sums[D] = mass;
+    sums[D + 1] = kinetic;
+    sums[D + 2] = static_cast<double>(n_free);  // exact below 2^53
+    ranks.sum(sums);
+    for (int d = 0; d < D; ++d) momentum[d] = sums[d];
+    mass = sums[D];
+    kinetic = sums[D + 1];
+    n_free = static_cast<std::int64_t>(sums[D + 2]);
   }
   if (n_free < 2) return;
   const double thermal = kinetic - 0.5 * dot(momentum, momentum) / mass;
@@ -52,9 +65,9 @@ void VelocityRescale<D>::begin_stage(std::size_t stage, System<D>& /*system*/) {
 }
 
 template <int D>
-void VelocityRescale<D>::after_integrate(System<D>& system, const StepContext<D>& /*context*/) {
+void VelocityRescale<D>::after_integrate(System<D>& system, const StepContext<D>& context) {
   if (active_.every > 0 && system.step % active_.every == 0)
-    rescale_velocities(system, active_.temperature, active_.groups);
+    rescale_velocities(system, active_.temperature, active_.groups, *context.ranks);
 }
 
 template <int D>
@@ -82,7 +95,9 @@ void VelocityRescale<D>::read_state(StateReader& in) {
 
 template class VelocityRescale<2>;
 template class VelocityRescale<3>;
-template void rescale_velocities<2>(System<2>&, double, const std::vector<char>&);
-template void rescale_velocities<3>(System<3>&, double, const std::vector<char>&);
+template void rescale_velocities<2>(System<2>&, double, const std::vector<char>&,
+                                     const RankSums&);
+template void rescale_velocities<3>(System<3>&, double, const std::vector<char>&,
+                                     const RankSums&);
 
 }  // namespace macromd

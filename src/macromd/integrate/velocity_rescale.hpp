@@ -3,7 +3,7 @@
 // free particles' velocities (relative to their centre of mass) is scaled so that their
 // temperature, 2 K_th / (D N - D), equals the target. It acts on leap-frog's half-step
 // velocities, which is the usual approximation; sums run serially in index order, so the result
-// does not depend on the thread count.
+// does not depend on the thread count (and on several ranks are added in rank order).
 #include <cstdint>
 #include <vector>
 
@@ -13,10 +13,11 @@
 namespace macromd {
 
 // `groups`, when not empty, says per group whether it is thermostatted (free groups only);
-// their centre of mass is removed as a whole.
+// their centre of mass is removed as a whole. On several ranks the sums (mass, momentum,
+// kinetic energy, count) are totalled by `ranks`, so every rank scales by the same factor.
 template <int D>
 void rescale_velocities(System<D>& system, double target_temperature,
-                        const std::vector<char>& groups = {});
+                        const std::vector<char>& groups = {}, const RankSums& ranks = kOneRank);
 
 // The thermostat as a step operation: after the step that makes the clock a multiple of
 // `every` (0: off), the selected free particles are rescaled to `temperature`, before the

@@ -23,8 +23,16 @@ bool crossed(WallSide side, double before, double now) {
 }  // namespace
 
 template <int D>
-void move_walls(System<D>& system, double dt) {
+void move_walls(System<D>& system, double dt, const RankSums& ranks) {
   auto& p = system.particles;
+  // On several ranks each rank books its own particles' reflections from zero, and the walls'
+  // impulses and work are totalled below (a serial run adds to the work directly, as always).
+  std::vector<double> work_before;
+  if (!ranks.single())
+    for (Wall& wall : system.walls) {
+      work_before.push_back(wall.work);
+      wall.work = 0.0;
+    }
   for (Wall& wall : system.walls) {
     const double u = wall.velocity_at(system.time);
     const double old_position = wall.position;
@@ -49,6 +57,29 @@ void move_walls(System<D>& system, double dt) {
       v[i] = reflected;
     }
   }
+  if (ranks.single()) return;
+  std::vector<double> books;
+  for (const Wall& wall : system.walls) {
+    books.push_back(wall.impulse);
+    books.push_back(wall.work);
+  }
+  ranks.sum(books);
+  for (std::size_t w = 0; w < system.walls.size(); ++w) {
+    system.walls[w].impulse = books[2 * w];
+    system.walls[w].work = work_before[w] + books[2 * w + 1];
+  }
+}
+
+template <int D>
+void total_wall_forces(System<D>& system, const RankSums& ranks) {
+  if (ranks.single()) return;
+  std::vector<double> forces;
+  for (const Wall& wall : system.walls)
+    if (wall.kind != WallKind::kReflecting) forces.push_back(wall.force);
+  ranks.sum(forces);
+  std::size_t k = 0;
+  for (Wall& wall : system.walls)
+    if (wall.kind != WallKind::kReflecting) wall.force = forces[k++];
 }
 
 template <int D>
@@ -75,13 +106,20 @@ void WallMotion<D>::begin_stage(std::size_t stage, System<D>& system) {
 }
 
 template <int D>
+void WallMotion<D>::start(System<D>& system, const StepContext<D>& context) {
+  total_wall_forces(system, *context.ranks);
+}
+
+template <int D>
 void WallMotion<D>::after_drift(System<D>& system, const StepContext<D>& context) {
-  if (!system.walls.empty()) move_walls(system, context.dt);
+  if (!system.walls.empty()) move_walls(system, context.dt, *context.ranks);
 }
 
 template <int D>
 void WallMotion<D>::after_force(System<D>& system, const StepContext<D>& context) {
-  if (!system.walls.empty()) settle_walls(system, context.dt);
+  if (system.walls.empty()) return;
+  total_wall_forces(system, *context.ranks);
+  settle_walls(system, context.dt);
 }
 
 template <int D>
@@ -98,8 +136,10 @@ void WallMotion<D>::read_state(StateReader& in) {
 
 template class WallMotion<2>;
 template class WallMotion<3>;
-template void move_walls<2>(System<2>&, double);
-template void move_walls<3>(System<3>&, double);
+template void move_walls<2>(System<2>&, double, const RankSums&);
+template void move_walls<3>(System<3>&, double, const RankSums&);
+template void total_wall_forces<2>(System<2>&, const RankSums&);
+template void total_wall_forces<3>(System<3>&, const RankSums&);
 template void settle_walls<2>(System<2>&, double);
 template void settle_walls<3>(System<3>&, double);
 

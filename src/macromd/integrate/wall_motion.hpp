@@ -14,6 +14,12 @@
 // trapezoid  W += -(F(n) + F(n+1))/2 u dt  with F the force on the wall, the same rule as a
 // tool's (observe/tool_ledger.hpp), so that total energy(t) - total energy(0) = W(t) up to
 // O(dt^2). Particles are visited serially in index order: deterministic for any thread count.
+//
+// On several ranks every rank holds every wall and moves it alike; each books the reflections
+// and the LJ force of the particles it owns, and the totals come from RankSums (rank order),
+// so the walls' books agree on every rank: the impulse and work of reflections in move_walls,
+// the force of an LJ wall (which force/wall_force.hpp leaves as this rank's part) in
+// total_wall_forces, at the start and after every force evaluation.
 #include <vector>
 
 #include "macromd/core/system.hpp"
@@ -22,7 +28,11 @@
 namespace macromd {
 
 template <int D>
-void move_walls(System<D>& system, double dt);
+void move_walls(System<D>& system, double dt, const RankSums& ranks = kOneRank);
+
+// The LJ walls' forces summed over the ranks (nothing on one rank).
+template <int D>
+void total_wall_forces(System<D>& system, const RankSums& ranks);
 
 template <int D>
 void settle_walls(System<D>& system, double dt);
@@ -39,6 +49,7 @@ class WallMotion final : public StepOperation<D> {
 
   [[nodiscard]] std::string_view name() const override { return "wall_motion"; }
   [[nodiscard]] unsigned hooks() const override { return kAfterDrift | kAfterForce; }
+  void start(System<D>& system, const StepContext<D>& context) override;
   void begin_stage(std::size_t stage, System<D>& system) override;
   void after_drift(System<D>& system, const StepContext<D>& context) override;
   void after_force(System<D>& system, const StepContext<D>& context) override;

@@ -18,8 +18,9 @@ namespace macromd {
 
 class Exclusions {
  public:
-  // From `bonds`, for owned particles with ids `ids` (index i has id ids[i]). Bonds whose
-  // partners are not both present exclude nothing.
+  // From `bonds`, for owned particles with ids `ids` (index i has id ids[i]). A bond excludes
+  // its partner's id from each of its ends that is owned here, wherever the partner is (an
+  // owned particle, a ghost from another MPI rank, or gone).
   void build(std::span<const Bond> bonds, std::span<const std::int64_t> ids);
 
   [[nodiscard]] bool empty() const { return partners_.empty(); }

@@ -40,27 +40,43 @@ void ToolLedger<D>::refresh_members(const System<D>& system) {
 }
 
 template <int D>
-Vec<D> ToolLedger<D>::force_on(const System<D>& system, std::size_t account, bool* touched) const {
-  Vec<D> f{};
-  double scale = 0.0;
-  for (const std::uint32_t i : members_[account])
-    for (int d = 0; d < D; ++d) {
-      f[d] += system.particles.f[d][i];
-      scale += std::abs(system.particles.f[d][i]);
-    }
-  // The group's internal forces cancel only to round-off: contact is a net force well above
-  // that, not merely a non-zero one.
-  if (touched) *touched = norm(f) > 1e-9 * scale && norm(f) > 0.0;
-  return f;
+std::vector<typename ToolLedger<D>::GroupForce> ToolLedger<D>::forces_on(
+    const System<D>& system, const RankSums& ranks) const {
+  // Per account: the D force components and the sum of their magnitudes (the scale of the
+  // group's internal forces, which cancel only to round-off).
+  constexpr std::size_t kPer = D + 1;
+  std::vector<double> sums(kPer * accounts_.size(), 0.0);
+  for (std::size_t a = 0; a < accounts_.size(); ++a) {
+    Vec<D> f{};
+    double scale = 0.0;
+    for (const std::uint32_t i : members_[a])
+      for (int d = 0; d < D; ++d) {
+        f[d] += system.particles.f[d][i];
+        scale += std::abs(system.particles.f[d][i]);
+      }
+    for (int d = 0; d < D; ++d) sums[kPer * a + d] = f[d];
+    sums[kPer * a + D] = scale;
+  }
+  ranks.sum(sums);
+  std::vector<GroupForce> out(accounts_.size());
+  for (std::size_t a = 0; a < accounts_.size(); ++a) {
+    Vec<D> f;
+    for (int d = 0; d < D; ++d) f[d] = sums[kPer * a + d];
+    const double scale = sums[kPer * a + D];
+    // Contact is a net force well above the round-off of the internal forces, not merely a
+    // non-zero one.
+    out[a] = {f, norm(f) > 1e-9 * scale && norm(f) > 0.0};
+  }
+  return out;
 }
 
 template <int D>
-void ToolLedger<D>::start(const System<D>& system) {
+void ToolLedger<D>::start(const System<D>& system, const RankSums& ranks) {
   refresh_members(system);
+  const std::vector<GroupForce> forces = forces_on(system, ranks);
   for (std::size_t a = 0; a < accounts_.size(); ++a) {
-    bool touched = false;
-    accounts_[a].force = force_on(system, a, &touched);
-    accounts_[a].in_contact = touched;
+    accounts_[a].force = forces[a].force;
+    accounts_[a].in_contact = forces[a].touched;
   }
 }
 
@@ -73,12 +89,13 @@ void ToolLedger<D>::before_step(const System<D>& system) {
 }
 
 template <int D>
-void ToolLedger<D>::after_forces(const System<D>& system, double dt) {
+void ToolLedger<D>::after_forces(const System<D>& system, double dt, const RankSums& ranks) {
   refresh_members(system);
+  const std::vector<GroupForce> forces = forces_on(system, ranks);
   for (std::size_t a = 0; a < accounts_.size(); ++a) {
     ToolAccount<D>& acc = accounts_[a];
-    bool touched = false;
-    const Vec<D> force = force_on(system, a, &touched);
+    const bool touched = forces[a].touched;
+    const Vec<D>& force = forces[a].force;
     if (acc.kinematic) {
       const Vec<D>& u = step_velocity_[a];
       acc.work -= 0.5 * dot(acc.force + force, u) * dt;

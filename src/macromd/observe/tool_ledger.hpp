@@ -13,11 +13,13 @@
 // on it (a net force above the round-off of its internal forces); zero before contact.
 //
 // Sums run serially over each group's particles in index order: deterministic for any number
-// of threads.
+// of threads. On several ranks each rank sums the members it owns and the totals come from
+// RankSums (rank order), so every rank keeps the same books.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "macromd/core/rank_sums.hpp"
 #include "macromd/core/state_stream.hpp"
 #include "macromd/core/system.hpp"
 
@@ -45,9 +47,9 @@ class ToolLedger {
   // Records each tool's velocity for the step about to be taken (before the drift).
   void before_step(const System<D>& system);
   // After F(n+1) is known: new forces, and the step's work and travel.
-  void after_forces(const System<D>& system, double dt);
+  void after_forces(const System<D>& system, double dt, const RankSums& ranks = kOneRank);
   // Forces at the start, before any step.
-  void start(const System<D>& system);
+  void start(const System<D>& system, const RankSums& ranks = kOneRank);
 
   [[nodiscard]] const std::vector<ToolAccount<D>>& accounts() const { return accounts_; }
 
@@ -59,8 +61,13 @@ class ToolLedger {
  private:
   // Members by index, made anew when the sort epoch changed (Particles::layout_epoch).
   void refresh_members(const System<D>& system);
-  // Total force on an account's particles; `touched` says whether it exceeds round-off.
-  [[nodiscard]] Vec<D> force_on(const System<D>& system, std::size_t account, bool* touched) const;
+  struct GroupForce {
+    Vec<D> force;
+    bool touched;  // the net force exceeds the round-off of the group's internal forces
+  };
+  // Total force on every account's particles, over all ranks.
+  [[nodiscard]] std::vector<GroupForce> forces_on(const System<D>& system,
+                                                  const RankSums& ranks) const;
 
   std::vector<ToolAccount<D>> accounts_;
   std::vector<std::vector<std::uint32_t>> members_;  // particle indices per account

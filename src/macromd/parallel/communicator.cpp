@@ -91,6 +91,16 @@ std::int64_t Communicator::sum(std::int64_t local) const {
   return local;
 }
 
+void Communicator::sum_in_place(std::span<std::int64_t> values) const {
+#ifdef MACROMD_HAVE_MPI
+  if (size_ > 1 && !values.empty())
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T,
+                  MPI_SUM, MPI_COMM_WORLD);
+#else
+  (void)values;
+#endif
+}
+
 void Communicator::max_in_place(std::span<std::int64_t> values) const {
 #ifdef MACROMD_HAVE_MPI
   if (size_ > 1)
@@ -110,6 +120,23 @@ int Communicator::min(int local) const {
   }
 #endif
   return local;
+}
+
+void Communicator::sum(std::span<double> values) const {
+#ifdef MACROMD_HAVE_MPI
+  if (size_ > 1 && !values.empty()) {
+    const int n = static_cast<int>(values.size());
+    std::vector<double> all(values.size() * static_cast<std::size_t>(size_));
+    MPI_Allgather(values.data(), n, MPI_DOUBLE, all.data(), n, MPI_DOUBLE, MPI_COMM_WORLD);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      double total = all[k];
+      for (int r = 1; r < size_; ++r) total += all[static_cast<std::size_t>(r) * values.size() + k];
+      values[k] = total;
+    }
+  }
+#else
+  (void)values;
+#endif
 }
 
 void Communicator::exchange(std::span<const std::byte> out, int dest, std::vector<std::byte>& in,
@@ -171,6 +198,32 @@ std::vector<std::vector<std::byte>> Communicator::gather(std::span<const std::by
       std::vector<std::byte> none;
       exchange(mine, 0, none, -1);
     }
+    return all;
+  }
+#endif
+  all.emplace_back(mine.begin(), mine.end());
+  return all;
+}
+
+std::vector<std::vector<std::byte>> Communicator::all_gather(
+    std::span<const std::byte> mine) const {
+  std::vector<std::vector<std::byte>> all;
+#ifdef MACROMD_HAVE_MPI
+  if (size_ > 1) {
+    int n = static_cast<int>(mine.size());
+    std::vector<int> sizes(size_), offsets(size_);
+    MPI_Allgather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    int total = 0;
+    for (int r = 0; r < size_; ++r) {
+      offsets[r] = total;
+      total += sizes[r];
+    }
+    std::vector<std::byte> flat(static_cast<std::size_t>(total));
+    MPI_Allgatherv(mine.data(), n, MPI_BYTE, flat.data(), sizes.data(), offsets.data(), MPI_BYTE,
+                   MPI_COMM_WORLD);
+    all.resize(size_);
+    for (int r = 0; r < size_; ++r)
+      all[r].assign(flat.begin() + offsets[r], flat.begin() + offsets[r] + sizes[r]);
     return all;
   }
 #endif

@@ -15,6 +15,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "macromd/core/rank_sums.hpp"
+
 namespace macromd {
 
 // Whether this build can run on several ranks (MACROMD_MPI).
@@ -34,7 +36,7 @@ class MpiSession {
   bool started_ = false;
 };
 
-class Communicator {
+class Communicator final : public RankSums {
  public:
   // Every rank of the run (MPI_COMM_WORLD while MPI runs; else one rank).
   [[nodiscard]] static const Communicator& world();
@@ -47,10 +49,17 @@ class Communicator {
   [[nodiscard]] bool any(bool local) const;
   // Sum over the ranks (integers: exact, so the order does not matter).
   [[nodiscard]] std::int64_t sum(std::int64_t local) const;
+  // Element-wise sum over the ranks, in place (integers: exact, in any order).
+  void sum_in_place(std::span<std::int64_t> values) const;
   // Element-wise maximum over the ranks, in place.
   void max_in_place(std::span<std::int64_t> values) const;
   // The smallest value over the ranks.
   [[nodiscard]] int min(int local) const;
+  // RankSums: each value summed over the ranks, rank 0's part first, then rank 1's, ... , on
+  // every rank, so that every rank has the same bits whatever the timing (MPI_Allreduce may
+  // add in any order).
+  void sum(std::span<double> values) const override;
+  [[nodiscard]] bool single() const override { return size_ == 1; }
 
   // Sends `out` to rank `dest` while receiving from rank `source` (-1: nobody, which sends or
   // receives nothing). `in` is resized to what arrives; the sizes travel first.
@@ -61,6 +70,9 @@ class Communicator {
                       int source) const;
   // Each rank's bytes, in rank order, on rank 0 (empty elsewhere).
   [[nodiscard]] std::vector<std::vector<std::byte>> gather(std::span<const std::byte> mine) const;
+  // Each rank's bytes, in rank order, on every rank (small messages: a few per rebuild).
+  [[nodiscard]] std::vector<std::vector<std::byte>> all_gather(
+      std::span<const std::byte> mine) const;
   // Rank `from`'s bytes on every rank.
   void broadcast(std::vector<std::byte>& bytes, int from) const;
   // Ends every rank of the run at once (MPI_Abort) with `code`; without MPI, std::exit(code).

@@ -87,6 +87,11 @@ std::array<int, D> ProcessorGrid<D>::coords_of(int rank_index) const {
 template <int D>
 int ProcessorGrid<D>::owner_along(int axis, double x) const {
   if (dims[axis] == 1) return 0;
+  if (const std::vector<double>& c = cuts[axis]; !c.empty()) {
+    // The slab whose lower face is the last at or below x (clamped, as below).
+    const auto inner = std::upper_bound(c.begin() + 1, c.end() - 1, x);
+    return static_cast<int>(inner - (c.begin() + 1));
+  }
   const double scaled = (x - box.lo[axis]) / box.length(axis) * dims[axis];
   if (!(scaled >= 0.0)) return 0;  // also NaN; the domain step refuses those first
   return std::min(dims[axis] - 1, static_cast<int>(scaled));
@@ -112,8 +117,18 @@ int ProcessorGrid<D>::neighbor(int axis, int dir) const {
 
 template <int D>
 double ProcessorGrid<D>::face(int axis, int c) const {
+  if (!cuts[axis].empty()) return cuts[axis][c];
   if (c == dims[axis]) return box.hi[axis];
   return box.lo[axis] + box.length(axis) * c / dims[axis];
+}
+
+template <int D>
+void ProcessorGrid<D>::set_cuts(const std::array<std::vector<double>, D>& faces) {
+  cuts = faces;
+  for (int d = 0; d < D; ++d) {
+    lo[d] = face(d, coords[d]);
+    hi[d] = face(d, coords[d] + 1);
+  }
 }
 
 template <int D>

@@ -12,6 +12,7 @@
 // overrides the choice.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "macromd/core/box.hpp"
 
@@ -24,6 +25,13 @@ struct ProcessorGrid {
   int rank = 0;
   std::array<int, D> coords{};  // of this rank
   Vec<D> lo{}, hi{};            // this rank's sub-domain
+  // Where the slabs along each axis begin: dims[d] + 1 faces from box.lo to box.hi, set by the
+  // load balance (parallel/load_balance.hpp); empty along an axis cut into equal slabs.
+  std::array<std::vector<double>, D> cuts{};
+
+  // Moves the faces along every axis to `faces` (dims[d] + 1 each, increasing, from box.lo to
+  // box.hi; an empty one: equal slabs) and this rank's sub-domain with them.
+  void set_cuts(const std::array<std::vector<double>, D>& faces);
 
   [[nodiscard]] int ranks() const;
   [[nodiscard]] int rank_of(const std::array<int, D>& c) const;

@@ -28,6 +28,8 @@ class RankHalo final : public HaloExchange<D> {
   void build(Particles<D>& particles, const Box<D>& box, double width) override;
   void update(Particles<D>& particles) const override;
   [[nodiscard]] std::size_t size() const override { return ghosts_; }
+  // The grid's faces moved (the load balance): the next build() uses the new sub-domain.
+  void set_grid(const ProcessorGrid<D>& grid) { grid_ = grid; }
 
  private:
   struct Swap {

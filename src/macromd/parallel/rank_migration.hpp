@@ -20,7 +20,19 @@ class RankMigration final : public Migration<D> {
   void migrate(Particles<D>& particles, const Box<D>& box) override;
   [[nodiscard]] std::int64_t total(std::int64_t local) const override { return comm_.sum(local); }
 
+  // The grid's faces moved (the load balance): the next migrate() takes particles as many
+  // sub-domains along an axis as they now are from their owner, one step per pass, until
+  // every rank owns only its own.
+  void set_grid(const ProcessorGrid<D>& grid) {
+    grid_ = grid;
+    regridded_ = true;
+  }
+
  private:
+  // One pass along axis d: sends each particle not owned here one sub-domain towards its owner.
+  // Returns whether any rank had such a particle more than one step away (another pass).
+  bool pass(Particles<D>& particles, int d, bool far);
+  bool regridded_ = false;
   const Communicator& comm_;
   ProcessorGrid<D> grid_;
 };

@@ -7,7 +7,7 @@
    floor of 1e-12 for quantities that are zero up to round-off, such as the momentum); the
    trajectory has the serial frames, with the same ids in the same order; the manifest says
    how many ranks ran.
-2. Bad input: 4 ranks for a box that takes 3, and a bonded scenario (bonds are not
+2. Bad input: 4 ranks for a box that takes 3, and a scenario with fragment counts (not
    distributed yet), must exit 2 within the timeout, with the message printed once (rank 0).
 3. A run that goes unstable on 2 ranks ends every rank with status 3 within the timeout.
 """
@@ -137,7 +137,7 @@ def main():
                 check(manifest.get("processors") == "2x2", f"{label}: {manifest.get('processors')}")
 
     for scenario, expect in [("too_small.toml", "takes at most 3 ranks"),
-                             ("bonded.toml", "bonds")]:
+                             ("fragments.toml", "fragment")]:
         out = os.path.join(args.out, "bad-" + scenario)
         r = run(mpirun + ["4", args.binary, "run", os.path.join(args.data, scenario), "--out", out,
                           "--quiet"])
