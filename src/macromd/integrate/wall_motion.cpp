@@ -40,7 +40,7 @@ void move_walls(System<D>& system, double dt, const RankSums& ranks) {
     wall.force_before = wall.force;
     wall.position += u * dt;
     wall.impulse = 0.0;
-    if (wall.kind != WallKind::kReflecting) continue;
+    if (!wall.reflects()) continue;
     double* __restrict x = p.x[wall.axis].data();
     double* __restrict v = p.v[wall.axis].data();
     for (std::size_t i = 0; i < p.n_local(); ++i) {
@@ -85,7 +85,7 @@ void total_wall_forces(System<D>& system, const RankSums& ranks) {
 template <int D>
 void settle_walls(System<D>& system, double dt) {
   for (Wall& wall : system.walls) {
-    if (wall.kind == WallKind::kReflecting) {
+    if (wall.reflects()) {
       wall.force = -wall.impulse / dt;
     } else {
       wall.work -= 0.5 * (wall.force_before + wall.force) * wall.step_velocity * dt;
