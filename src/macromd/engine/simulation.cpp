@@ -262,8 +262,7 @@ void Simulation<D>::rebuild_neighbors() {
       rebalance();
     domain_.update(system_);  // finite check, escapes removed, wrap, sort (a new sort epoch)
     // Every rank's broken bonds broken on all, before the exclusions are made anew.
-    if (comm_ && !system_.bonds.empty())
-      share_broken_bonds(*comm_, system_.bonds, shared_broken_);
+    if (comm_ && !system_.bonds.empty()) share_broken_bonds(*comm_, system_.bonds, shared_broken_);
   }
   {
     const auto timer = timers_.time(Phase::kHalo);

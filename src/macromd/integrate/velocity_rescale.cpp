@@ -95,9 +95,7 @@ void VelocityRescale<D>::read_state(StateReader& in) {
 
 template class VelocityRescale<2>;
 template class VelocityRescale<3>;
-template void rescale_velocities<2>(System<2>&, double, const std::vector<char>&,
-                                     const RankSums&);
-template void rescale_velocities<3>(System<3>&, double, const std::vector<char>&,
-                                     const RankSums&);
+template void rescale_velocities<2>(System<2>&, double, const std::vector<char>&, const RankSums&);
+template void rescale_velocities<3>(System<3>&, double, const std::vector<char>&, const RankSums&);
 
 }  // namespace macromd

@@ -75,11 +75,11 @@ void total_wall_forces(System<D>& system, const RankSums& ranks) {
   if (ranks.single()) return;
   std::vector<double> forces;
   for (const Wall& wall : system.walls)
-    if (wall.kind != WallKind::kReflecting) forces.push_back(wall.force);
+    if (!wall.reflects()) forces.push_back(wall.force);
   ranks.sum(forces);
   std::size_t k = 0;
   for (Wall& wall : system.walls)
-    if (wall.kind != WallKind::kReflecting) wall.force = forces[k++];
+    if (!wall.reflects()) wall.force = forces[k++];
 }
 
 template <int D>

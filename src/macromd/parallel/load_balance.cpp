@@ -7,8 +7,8 @@ namespace macromd {
 namespace {
 
 // Faces of one axis from the summed histogram `bins` over [lo, hi).
-std::vector<double> faces_of(const std::vector<std::int64_t>& bins, double lo, double hi,
-                             int slabs, double range) {
+std::vector<double> faces_of(const std::vector<std::int64_t>& bins, double lo, double hi, int slabs,
+                             double range) {
   const std::size_t n = bins.size();
   const double width = (hi - lo) / static_cast<double>(n);
   std::int64_t total = 0;
@@ -48,8 +48,8 @@ std::array<std::vector<double>, D> balanced_faces(const Communicator& comm,
     const std::vector<double>& x = particles.x[d];
     for (std::size_t i = 0; i < particles.n_local(); ++i) {
       const double scaled = (x[i] - lo) / length * static_cast<double>(n_bins);
-      const auto b = static_cast<std::size_t>(
-          std::clamp(scaled, 0.0, static_cast<double>(n_bins - 1)));
+      const auto b =
+          static_cast<std::size_t>(std::clamp(scaled, 0.0, static_cast<double>(n_bins - 1)));
       bins[b] += cost[i];
     }
     comm.sum_in_place(bins);
@@ -69,12 +69,14 @@ double imbalance_of(std::span<const double> values) {
 }
 
 template std::array<std::vector<double>, 2> balanced_faces<2>(const Communicator&,
-                                                             const ProcessorGrid<2>&,
-                                                             const Particles<2>&,
-                                                             std::span<const std::int64_t>, double);
+                                                              const ProcessorGrid<2>&,
+                                                              const Particles<2>&,
+                                                              std::span<const std::int64_t>,
+                                                              double);
 template std::array<std::vector<double>, 3> balanced_faces<3>(const Communicator&,
-                                                             const ProcessorGrid<3>&,
-                                                             const Particles<3>&,
-                                                             std::span<const std::int64_t>, double);
+                                                              const ProcessorGrid<3>&,
+                                                              const Particles<3>&,
+                                                              std::span<const std::int64_t>,
+                                                              double);
 
 }  // namespace macromd

@@ -27,9 +27,11 @@ namespace macromd {
 // Collective. The faces along every axis of `grid` that balance `cost` (one per owned particle
 // of `particles`); an axis with one slab keeps none.
 template <int D>
-[[nodiscard]] std::array<std::vector<double>, D> balanced_faces(
-    const Communicator& comm, const ProcessorGrid<D>& grid, const Particles<D>& particles,
-    std::span<const std::int64_t> cost, double range);
+[[nodiscard]] std::array<std::vector<double>, D> balanced_faces(const Communicator& comm,
+                                                                const ProcessorGrid<D>& grid,
+                                                                const Particles<D>& particles,
+                                                                std::span<const std::int64_t> cost,
+                                                                double range);
 
 // max / mean of `values` (1 when all are equal or all zero).
 [[nodiscard]] double imbalance_of(std::span<const double> values);

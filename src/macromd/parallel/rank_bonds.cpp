@@ -56,8 +56,7 @@ void check_bond_reach(const Communicator& comm, const System<D>& system, double 
     const bool own_a = has(owned, b.a), own_b = has(owned, b.b);
     if (own_a == own_b) continue;  // both here (or neither): nothing to reach
     const std::int64_t other = own_a ? b.b : b.a;
-    if (!has(seen, other))
-      mine.push_back({static_cast<std::int64_t>(k), other, comm.rank()});
+    if (!has(seen, other)) mine.push_back({static_cast<std::int64_t>(k), other, comm.rank()});
   }
   for (const auto& bytes : comm.all_gather(as_bytes_of(mine)))
     for (const Unreached& u : records_of<Unreached>(bytes)) {

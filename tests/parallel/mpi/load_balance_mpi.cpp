@@ -27,8 +27,7 @@ System<2> slab_system() {
   s.box.lo = {0.0, 0.0};
   s.box.hi = {60.0, 30.0};
   s.box.boundary = {Boundary::kPeriodic, Boundary::kOpen};
-  for (int i = 0; i < 2000; ++i)
-    s.particles.add({4.0 + 8.0 * u(rng), 30.0 * u(rng)}, {}, 0, i, 0);
+  for (int i = 0; i < 2000; ++i) s.particles.add({4.0 + 8.0 * u(rng), 30.0 * u(rng)}, {}, 0, i, 0);
   return s;
 }
 
@@ -62,8 +61,8 @@ TEST(LoadBalanceMpi, FacesShareASlabEvenlyAndMigrationFollowsThem) {
   // Moved there, with particles as many sub-domains away as the faces moved them.
   grid.set_cuts(faces);
   Domain<2> domain(range);
-  auto migration = std::make_unique<RankMigration<2>>(comm(), make_processor_grid<2>(
-                                                                  s.box, dims, comm().rank(), range));
+  auto migration = std::make_unique<RankMigration<2>>(
+      comm(), make_processor_grid<2>(s.box, dims, comm().rank(), range));
   migration->set_grid(grid);
   domain.set_migration(std::move(migration));
   (void)domain.update(s);
@@ -77,8 +76,8 @@ TEST(LoadBalanceMpi, FacesShareASlabEvenlyAndMigrationFollowsThem) {
   // what the width limit pushes onto it (3, 4 ranks).
   std::int64_t most[1] = {mine};
   comm().max_in_place(most);
-  EXPECT_LE(most[0], 2000 * (comm().size() == 2 ? 0.55 : 0.40)) << "the busiest rank holds "
-                                                                 << most[0];
+  EXPECT_LE(most[0], 2000 * (comm().size() == 2 ? 0.55 : 0.40))
+      << "the busiest rank holds " << most[0];
 }
 
 }  // namespace
