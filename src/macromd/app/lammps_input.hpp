@@ -8,9 +8,9 @@
 // setforce 0 0 0, move linear, gravity, viscous, langevin (statistically equivalent only),
 // wall/reflect, the walls of force/wall_kinds.hpp with a LAMMPS counterpart (wall/lj93,
 // wall/lj126, wall/harmonic), enforce2d, fix_modify energy/virial, thermo, thermo_style,
-// thermo_modify norm, run, dump (with dump_modify sort/format), write_dump, include, and variables `${name}` / `$x` set by `variable` (index, string, equal
-// with a number) or given on the command line. Every other command is refused at its line,
-// naming it; nothing is dropped silently.
+// thermo_modify norm, run, dump (with dump_modify sort/format), write_dump, include, and variables
+// `${name}` / `$x` set by `variable` (index, string, equal with a number) or given on the command
+// line. Every other command is refused at its line, naming it; nothing is dropped silently.
 //
 // Atoms become bodies by what moves them: a `fix move linear` group is a tool, a `setforce 0 0 0`
 // group (at rest) or atoms no fix integrates are fixed, the rest (integrated by `fix nve`) free.

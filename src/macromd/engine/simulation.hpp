@@ -147,8 +147,8 @@ class Simulation {
   LastGoodState<D> last_good_;
   const Communicator* comm_ = nullptr;  // set by distribute()
   std::optional<ProcessorGrid<D>> grid_;
-  GatheredSystem<D> gathered_;  // rank 0's view for observers
-  std::vector<char> shared_broken_;  // per bond: its broken flag is known to every rank
+  GatheredSystem<D> gathered_;                  // rank 0's view for observers
+  std::vector<char> shared_broken_;             // per bond: its broken flag is known to every rank
   RankMigration<D>* rank_migration_ = nullptr;  // the domain's and halo's, for a new grid
   RankHalo<D>* rank_halo_ = nullptr;
   std::int64_t balance_every_ = 0;

@@ -1,13 +1,13 @@
 #include "macromd/io/h5md_file.hpp"
 
 #include <fmt/format.h>
-#include <hdf5.h>
 
 #include <algorithm>
 #include <cstring>
 #include <string_view>
 
 #include "macromd/core/error.hpp"
+#include "macromd/io/hdf5_support.hpp"
 
 namespace macromd {
 namespace {
@@ -32,36 +32,7 @@ constexpr std::uint64_t kChunkBytes = 1u << 20;
   return type == H5mdFile::Type::kInt32 ? 4 : 8;
 }
 
-// The most specific message of HDF5's error stack (the system's reason, for a failed write).
-herr_t innermost(unsigned n, const H5E_error2_t* e, void* out) {
-  auto* text = static_cast<std::string*>(out);
-  if (n == 0 && e->desc) *text = e->desc;
-  return 0;
-}
-
-[[nodiscard]] std::string hdf5_reason() {
-  std::string text;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, &text);
-  H5Eclear2(H5E_DEFAULT);
-  return text.empty() ? "HDF5 error" : text;
-}
-
-// Closes a handle when it goes out of scope (attributes, spaces, property lists).
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  [[nodiscard]] hid_t get() const { return id_; }
-  [[nodiscard]] bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
+using hdf5::Handle;
 
 [[nodiscard]] std::vector<hsize_t> to_hsize(const std::vector<std::uint64_t>& v) {
   return {v.begin(), v.end()};
@@ -121,7 +92,7 @@ H5mdFile::~H5mdFile() {
 }
 
 void H5mdFile::fail(const std::string& what) const {
-  throw RunError(fmt::format("{}: {}: {}", error_prefix_, what, hdf5_reason()));
+  throw RunError(fmt::format("{}: {}: {}", error_prefix_, what, hdf5::reason()));
 }
 
 std::int64_t H5mdFile::open_object(const std::string& path) const {

@@ -1,48 +1,19 @@
 #include "macromd/io/h5md_reader.hpp"
 
 #include <fmt/format.h>
-#include <hdf5.h>
 
 #include <algorithm>
 #include <cstring>
 
 #include "macromd/core/error.hpp"
+#include "macromd/io/hdf5_support.hpp"
 
 namespace macromd {
 namespace {
 
 constexpr char kParticles[] = "particles/all";
 
-// The most specific message of HDF5's error stack.
-herr_t innermost(unsigned n, const H5E_error2_t* e, void* out) {
-  auto* text = static_cast<std::string*>(out);
-  if (n == 0 && e->desc) *text = e->desc;
-  return 0;
-}
-
-[[nodiscard]] std::string hdf5_reason() {
-  std::string text;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, &text);
-  H5Eclear2(H5E_DEFAULT);
-  return text.empty() ? "HDF5 error" : text;
-}
-
-// Closes an HDF5 handle when it goes out of scope.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  [[nodiscard]] hid_t get() const { return id_; }
-  [[nodiscard]] bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
+using hdf5::Handle;
 
 // Opens `path` read-only; errors go to the returned id (< 0), not to stderr.
 hid_t open_quietly(const std::string& path) {
@@ -55,7 +26,7 @@ class Reading {
  public:
   explicit Reading(const std::string& path) : path_(path), file_(open_quietly(path), H5Fclose) {
     if (!file_.ok()) {
-      const std::string why = hdf5_reason();
+      const std::string why = hdf5::reason();
       throw InputError(fmt::format("{}: cannot open it as an HDF5 file ({}){}", path_, why,
                                    why.find("lock") != std::string::npos
                                        ? ": a run is writing it, and an H5MD file cannot be read "
@@ -65,7 +36,7 @@ class Reading {
   }
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(fmt::format("{}: {} ({})", path_, what, hdf5_reason()));
+    throw InputError(fmt::format("{}: {} ({})", path_, what, hdf5::reason()));
   }
 
   // Whether every component of `path` exists (H5Lexists needs the parents to exist).
