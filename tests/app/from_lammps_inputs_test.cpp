@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/lammps_compare.hpp"
+#include "support/lammps_sheet.hpp"
 
 namespace macromd {
 namespace {
@@ -118,58 +119,6 @@ thermo_style custom step temp press pe ke
 thermo_modify norm yes format float %.17g
 run 120
 write_dump all custom final.dump id x y z modify sort id format float %.17g
-)";
-
-constexpr const char* kSheetSetup = R"(units lj
-dimension 2
-boundary p f p
-atom_style bond
-lattice hex 0.9
-region box block 0 12 0 12 -0.5 0.5
-create_box 2 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20
-region sheet block 0 12 4 9.2 -0.5 0.5
-create_atoms 1 region sheet
-region top block INF INF 8.6 INF INF INF
-group top region top
-set group top type 2
-mass * 1.0
-pair_style lj/cut 2.5
-pair_coeff * * 1.0 1.0
-bond_style harmonic
-bond_coeff 1 50.0 1.0
-special_bonds lj 0 1 1
-create_bonds many all all 1 0.9 1.2
-group free subtract all top
-velocity free create 0.3 4321 loop geom
-write_data sheet.data
-)";
-
-constexpr const char* kSheetRun = R"(units lj
-dimension 2
-boundary p f p
-atom_style bond
-pair_style lj/cut 2.5
-bond_style harmonic
-read_data sheet.data
-pair_coeff * * 1.0 1.0
-pair_modify shift yes
-special_bonds lj 0 1 1
-neighbor 0.3 bin
-neigh_modify delay 0 every 1 check yes
-group top type 2
-group free type 1
-fix 1 free nve
-fix 2 top setforce 0 0 0
-fix 3 free gravity 0.5 vector 0 -1 0
-fix_modify 3 energy yes
-fix 4 free viscous 0.1
-fix 5 all enforce2d
-timestep 0.002
-thermo 1
-thermo_style custom step temp press pe ke evdwl ebond
-thermo_modify norm yes format float %.17g
-run 200
-write_dump all custom final.dump id x y z ix iy modify sort id format float %.17g
 )";
 
 // 3D: an fcc crystal made by create_atoms box, its types changed in order (set type, then set
@@ -326,9 +275,9 @@ TEST(FromLammpsInputs, ToolMovedInLatticeUnitsOnFixedBaseMatchesLammps) {
 
 TEST(FromLammpsInputs, BondedSheetWithGravityDragAndPinnedRowMatchesLammps) {
   const fs::path dir = fresh_dir("macromd_from_lammps_sheet");
-  std::ofstream(dir / "setup.in") << kSheetSetup;
+  std::ofstream(dir / "setup.in") << kBondedSheetSetup;
   ASSERT_TRUE(run_lmp(dir, "setup.in", "setup.log")) << read_text(dir / "setup.log.out");
-  std::ofstream(dir / "run.in") << kSheetRun;
+  std::ofstream(dir / "run.in") << kBondedSheetRun;
   expect_agreement(dir, 200, 132);
   EXPECT_NE(read_text(dir / "run.toml").find("bond_types = { \"1\" = { stiffness = 100.0"),
             std::string::npos)
@@ -358,10 +307,10 @@ TEST(FromLammpsInputs, Crystal3dWithSetOrderSubtractZeroPairsTwoRunsAndVariables
 
 TEST(FromLammpsInputs, BondCoeffOfTheScriptWinsOverTheDataFilesBondCoeffs) {
   const fs::path dir = fresh_dir("macromd_from_lammps_bond_coeff");
-  std::ofstream(dir / "setup.in") << kSheetSetup;
+  std::ofstream(dir / "setup.in") << kBondedSheetSetup;
   ASSERT_TRUE(run_lmp(dir, "setup.in", "setup.log")) << read_text(dir / "setup.log.out");
   // The data file says K = 50, r0 = 1.0; the run script changes them after read_data.
-  std::string script = kSheetRun;
+  std::string script = kBondedSheetRun;
   const std::string read = "read_data sheet.data\n";
   script.replace(script.find(read), read.size(), read + "bond_coeff 1 40.0 0.98\n");
   std::ofstream(dir / "run.in") << script;

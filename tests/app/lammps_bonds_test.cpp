@@ -22,63 +22,12 @@
 
 #include "macromd/io/lammps_data.hpp"
 #include "support/lammps_compare.hpp"
+#include "support/lammps_sheet.hpp"
 
 namespace macromd {
 namespace {
 
 using namespace testing_lammps;
-
-constexpr const char* kSetup = R"(units lj
-dimension 2
-boundary p f p
-atom_style bond
-lattice hex 0.9
-region box block 0 12 0 12 -0.5 0.5
-create_box 2 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20
-region sheet block 0 12 4 9.2 -0.5 0.5
-create_atoms 1 region sheet
-region top block INF INF 8.6 INF INF INF
-group top region top
-set group top type 2
-mass * 1.0
-pair_style lj/cut 2.5
-pair_coeff * * 1.0 1.0
-bond_style harmonic
-bond_coeff 1 50.0 1.0
-special_bonds lj 0 1 1
-create_bonds many all all 1 0.9 1.2
-group free subtract all top
-velocity free create 0.3 4321 loop geom
-write_data sheet.data
-)";
-
-constexpr const char* kRun = R"(units lj
-dimension 2
-boundary p f p
-atom_style bond
-pair_style lj/cut 2.5
-bond_style harmonic
-read_data sheet.data
-pair_coeff * * 1.0 1.0
-pair_modify shift yes
-special_bonds lj 0 1 1
-neighbor 0.3 bin
-neigh_modify delay 0 every 1 check yes
-group top type 2
-group free type 1
-fix 1 free nve
-fix 2 top setforce 0 0 0
-fix 3 free gravity 0.5 vector 0 -1 0
-fix_modify 3 energy yes
-fix 4 free viscous 0.1
-fix 5 all enforce2d
-timestep 0.002
-thermo 1
-thermo_style custom step temp press pe ke evdwl ebond
-thermo_modify norm yes format float %.17g
-run 200
-write_dump all custom final.dump id x y z modify sort id format float %.17g
-)";
 
 // The same run as a scenario; `extra` goes into both imports, `out` lists trajectories.
 constexpr const char* kBoxFromFile = "from = \"sheet\"\nboundary = [\"periodic\", \"open\"]";
@@ -138,7 +87,7 @@ int run_macromd(const fs::path& dir, const std::string& scenario, const std::str
 
 fs::path lammps_sheet(const std::string& name) {
   const fs::path dir = fresh_dir(name);
-  std::ofstream(dir / "setup.in") << kSetup;
+  std::ofstream(dir / "setup.in") << kBondedSheetSetup;
   EXPECT_TRUE(run_lmp(dir, "setup.in", "setup.log"))
       << "lmp failed or is missing (install the Debian package lammps); see " << dir;
   return dir;
@@ -146,7 +95,7 @@ fs::path lammps_sheet(const std::string& name) {
 
 TEST(LammpsBonds, ImportedBondedSheetWithGravityDragAndPinnedRowMatchesLammpsEveryStep) {
   const fs::path dir = lammps_sheet("macromd_lammps_bonds");
-  std::ofstream(dir / "run.in") << kRun;
+  std::ofstream(dir / "run.in") << kBondedSheetRun;
   ASSERT_TRUE(run_lmp(dir, "run.in", "run.log")) << read_text(dir / "run.log.out");
   const std::string dump = R"(
 [[output.trajectory]]
