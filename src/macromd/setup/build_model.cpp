@@ -356,6 +356,7 @@ template <int D>
 void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>& system,
                       const SimulationSection& sim) {
   const auto& p = system.particles;
+  const bool singular = find_wall_kind(spec.kind)->singular;
   for (std::size_t i = 0; i < p.n_local(); ++i) {
     if (system.groups[p.group[i]].motion != Motion::kFree || !wall.acts_on(p.species[i])) continue;
     const double d = p.x[wall.axis][i] - wall.position;
@@ -370,7 +371,7 @@ void check_wall_start(const WallSection& spec, const Wall& wall, const System<D>
                       spec.side, spec.side == "lo" ? "above" : "below", axis, wall.position),
           spec.origin.of("position"), "move the wall, or give it side = \"both\"");
     const double limit = sim.min_start_distance * wall.sigma;
-    if (find_wall_kind(spec.kind)->singular && !sim.allow_close_start && std::abs(d) < limit)
+    if (singular && !sim.allow_close_start && std::abs(d) < limit)
       throw InputError(
           fmt::format("wall '{}': particle {} of body '{}' starts {:.4g} from the wall, closer "
                       "than {} sigma ({:.4g}): the wall would throw it away",
