@@ -38,7 +38,8 @@ else()
   endforeach()
   # libFuzzer itself for a few seconds a target, when clang is here (exit 77: skipped, and why).
   # It builds the code under test a second time with clang and sanitizers (preset fuzz, about 90 s
-  # on 2 cores), which scripts/test does before the suite; -DMACROMD_FUZZ_SMOKE=OFF leaves it out.
+  # on 2 cores) inside the test; -DMACROMD_FUZZ_SMOKE=OFF leaves it out. A fixed seed and count
+  # (scripts/fuzz) make it replay the same inputs on every machine.
   option(MACROMD_FUZZ_SMOKE "run a short libFuzzer campaign of every target in the test suite" ON)
   if(MACROMD_FUZZ_SMOKE)
     add_test(NAME FuzzSmoke.libFuzzer COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --smoke)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "macromd/scenario/toml_parse.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 
 namespace macromd {
@@ -22,7 +23,7 @@ const toml::node* OutputOptions::node(const std::string& key) {
   auto [slot, inserted] = parsed_.try_emplace(key);
   if (inserted) {
     try {
-      slot->second = toml::parse("value = " + it->second);
+      slot->second = parse_toml("value = " + it->second);
     } catch (const toml::parse_error& e) {
       fail(key, fmt::format("cannot read '{}': {}", it->second, e.description()));
     }

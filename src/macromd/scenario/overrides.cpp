@@ -9,6 +9,7 @@
 
 #include "macromd/scenario/schema.hpp"
 #include "macromd/scenario/suggest.hpp"
+#include "macromd/scenario/toml_parse.hpp"
 #include "macromd/scenario/toml_text.hpp"
 
 namespace macromd {
@@ -114,10 +115,9 @@ toml::table parse_assignment(const std::vector<std::string>& keys, const std::st
     lhs += toml_string(key);
   }
   try {
-    return toml::parse(lhs + " = " + value, std::string_view(source));
+    return parse_toml(lhs + " = " + value, source);
   } catch (const toml::parse_error& error) {
-    if (is_bare_word(value))
-      return toml::parse(lhs + " = " + toml_string(value), std::string_view(source));
+    if (is_bare_word(value)) return parse_toml(lhs + " = " + toml_string(value), source);
     throw InputError(fmt::format("'{}' is not a TOML value: {}", value, error.description()),
                      {source}, "strings with spaces or brackets need quotes: --set 'key=\"a b\"'");
   }

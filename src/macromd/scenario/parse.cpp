@@ -25,6 +25,7 @@
 #include "macromd/scenario/step_limit.hpp"
 #include "macromd/scenario/suggest.hpp"
 #include "macromd/scenario/sweep_section.hpp"
+#include "macromd/scenario/toml_parse.hpp"
 #include "macromd/scenario/toml_reader.hpp"
 #include "macromd/scenario/toml_text.hpp"
 
@@ -1194,7 +1195,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source_name,
                         const std::string& base_dir, const std::vector<Override>& overrides) {
   toml::table document;
   try {
-    document = toml::parse(text, std::string_view(source_name));
+    document = parse_toml(text, source_name);
   } catch (const toml::parse_error& error) {
     const auto& begin = error.source().begin;
     throw InputError(fmt::format("TOML syntax error: {}", error.description()),
