@@ -34,8 +34,8 @@ check([(row[1], row[2]) for row in rows] == [("0", "0"), ("1", "0"), ("0", "1"),
       f"ranks in grid order: {rows}")
 
 r = run(f"{data}/fragments.toml", "--ranks", "2")
-check(r.returncode == 0 and "on 2 ranks: refused: this scenario uses damage" in r.stdout,
-      f"a scenario runs on several ranks cannot do is named: {r.stdout}")
+check(r.returncode == 0 and "refused" not in r.stdout,
+      f"fragment counts run on several ranks, and check does not refuse them: {r.stdout}")
 
 r = run(f"{data}/too_small.toml", "--ranks", "4")
 check(r.returncode == 2 and "it takes at most 3 ranks" in r.stderr, f"too many ranks: {r.stderr}")

@@ -15,6 +15,7 @@ class DamageTracking final : public StepOperation<D> {
 
   [[nodiscard]] std::string_view name() const override { return "damage"; }
   [[nodiscard]] unsigned hooks() const override { return kEndOfStep; }
+  [[nodiscard]] bool analyses_whole_system() const override { return true; }
   void end_of_step(System<D>& system, const StepContext<D>& context) override;
   void publish(StepInfo<D>& info) const override;
   void write_state(StateWriter& out) const override { tracker_.write_state(out); }

@@ -117,13 +117,6 @@ int check_scenario(const Scenario& scenario, const CommonOptions& options, int r
   if (ranks > 0) print_decomposition(system, model.settings.skin, ranks, processors);
 
   Simulation<D> sim = make_simulation(std::move(model), scenario);
-  if (ranks > 1) {
-    try {
-      require_distributable(sim);
-    } catch (const InputError& e) {
-      fmt::print("on {} ranks: refused: {}\n", ranks, e.what());
-    }
-  }
   // Each stage as its step operations describe their settings in it.
   fmt::print("stages:\n");
   for (std::size_t k = 0; k < scenario.stages.size(); ++k) {

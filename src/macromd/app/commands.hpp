@@ -31,6 +31,7 @@ struct ResumeOptions {  // `macromd resume RUN_DIR` (app/run_command.cpp)
   std::string max_memory;
   bool quiet = false;
   std::string command_line;
+  std::string processors;  // on several MPI ranks: the grid, "PxQ[xR]" (default: chosen)
 };
 
 struct RenderOptions {  // `macromd render RUN_DIR ...` (app/render_command.cpp)

@@ -5,28 +5,6 @@
 #include "macromd/core/error.hpp"
 
 namespace macromd {
-namespace {
-
-InputError not_distributed(const std::string& what) {
-  return InputError(
-      fmt::format("this scenario uses {}, which runs over several MPI ranks cannot do yet "
-                  "(docs/engine.md, Distributed runs)",
-                  what),
-      {}, "run it on one rank: without mpirun, or with mpirun -np 1");
-}
-
-}  // namespace
-
-template <int D>
-void require_distributable(const Simulation<D>& sim) {
-  for (const auto& op : sim.operations()) {
-    // Every other operation either acts per particle (Langevin: keyed by id) or totals its
-    // sums over the ranks (core/rank_sums.hpp: tools' books, walls, rescaling, explosions);
-    // bonds are evaluated on the ranks of their ends (parallel/rank_bonds.hpp).
-    if (op->name() != "damage") continue;
-    throw not_distributed("damage, coordination or fragment outputs");
-  }
-}
 
 template <int D>
 std::array<int, D> processor_dims(const System<D>& system, double skin, int ranks,
@@ -46,7 +24,6 @@ std::array<int, D> processor_dims(const System<D>& system, double skin, int rank
 template <int D>
 ProcessorGrid<D> distribute_simulation(Simulation<D>& sim, const Communicator& comm,
                                        const std::string& processors) {
-  require_distributable(sim);
   const std::array<int, D> dims =
       processor_dims(sim.system(), sim.settings().skin, comm.size(), processors);
   const double range = sim.system().pairs.max_cutoff() + sim.settings().skin;
@@ -55,8 +32,6 @@ ProcessorGrid<D> distribute_simulation(Simulation<D>& sim, const Communicator& c
   return grid;
 }
 
-template void require_distributable<2>(const Simulation<2>&);
-template void require_distributable<3>(const Simulation<3>&);
 template std::array<int, 2> processor_dims<2>(const System<2>&, double, int, const std::string&);
 template std::array<int, 3> processor_dims<3>(const System<3>&, double, int, const std::string&);
 template ProcessorGrid<2> distribute_simulation<2>(Simulation<2>&, const Communicator&,

@@ -1,7 +1,6 @@
 #pragma once
-// What `macromd run` does differently on several ranks (docs/engine.md, "Distributed runs"):
-// it refuses the scenarios that use what is not distributed yet, before any work and on every
-// rank alike, and chooses the processor grid (or takes --processors).
+// What `macromd run` does differently on several ranks (docs/engine.md, "Distributed runs"): it
+// chooses the processor grid (or takes --processors), before any work and on every rank alike.
 #include <array>
 #include <string>
 
@@ -10,11 +9,6 @@
 #include "macromd/parallel/processor_grid.hpp"
 
 namespace macromd {
-
-// Throws InputError naming the first feature of `sim` that a run over several ranks cannot do
-// yet (damage, coordination and fragment outputs).
-template <int D>
-void require_distributable(const Simulation<D>& sim);
 
 // The processor dims for `ranks`: `processors` ("PxQ[xR]") if given, else the grid of least
 // halo surface. Throws InputError if the box cannot be cut so.

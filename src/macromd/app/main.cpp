@@ -122,6 +122,10 @@ int main(int argc, char** argv) {
                          "memory the run may use, e.g. 8G (default: MemAvailable or the cgroup "
                          "limit)");
   resume_cmd->add_flag("--quiet", resume.quiet, "print nothing but errors");
+  resume_cmd->add_option("--processors", resume.processors,
+                         "processor grid of a resume on several MPI ranks, PxQ or PxQxR "
+                         "(default: the grid of least halo surface; any number of ranks resumes "
+                         "a checkpoint written on any number)");
 
   CommonOptions units;
   std::vector<double> unit_sizes;
@@ -234,8 +238,9 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-    if (Communicator::world().size() > 1 && !*run_cmd)
-      throw InputError(fmt::format("only `macromd run` runs on several MPI ranks ({} here)",
+    if (Communicator::world().size() > 1 && !*run_cmd && !*resume_cmd)
+      throw InputError(fmt::format("only `macromd run` and `macromd resume` run on several MPI "
+                                   "ranks ({} here)",
                                    Communicator::world().size()),
                        {},
                        "run other commands without mpirun; `macromd check --ranks N` shows "

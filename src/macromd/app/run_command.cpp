@@ -33,6 +33,7 @@
 #include "macromd/io/thermo_log.hpp"
 #include "macromd/io/timing_log.hpp"
 #include "macromd/io/trajectory_factory.hpp"
+#include "macromd/parallel/agreed_failure.hpp"
 #include "macromd/render/snapshot_observer.hpp"
 #include "macromd/setup/build_model.hpp"
 #include "macromd/setup/scenario_units.hpp"
@@ -49,8 +50,8 @@ constexpr int kUnstable = 3;
 // Writes the last good state of an unstable run beside its manifest; returns what to add to the
 // message (where it is, or why it is not there).
 template <int D>
-std::string write_last_good(const Simulation<D>& sim, const std::string& path) {
-  const LastGoodState<D>& good = sim.last_good();
+std::string write_last_good(const Simulation<D>& sim, const LastGoodState<D>& good,
+                            const std::string& path) {
   if (good.empty()) return "; no finite state was kept";
   try {
     write_extxyz(path, last_good_frame(sim.system(), good));
@@ -78,27 +79,6 @@ struct ResumeFrom {
   LoadedCheckpoint checkpoint;
 };
 
-// Runs the stages from `from` on, with a checkpoint whenever one is due and when a signal
-// stops the run; `from` follows the run.
-template <int D>
-void run_stages(Simulation<D>& sim, const Scenario& scenario, Checkpointing<D>& checkpoints,
-                RunPosition& from) {
-  const auto due = [&] { return checkpoints.due(sim.system().step); };
-  for (std::size_t k = from.stage; k < scenario.stages.size() && !stop_requested(); ++k) {
-    if (k != from.stage || from.stage_done == 0) sim.begin_stage(k);  // its settings take effect
-    from.stage = k;
-    while (from.stage_done < scenario.stages[k].steps && !stop_requested()) {
-      const std::int64_t before = sim.system().step;
-      sim.run(scenario.stages[k].steps - from.stage_done, due);
-      from.stage_done += sim.system().step - before;
-      if (!stop_requested() && due()) checkpoints.write(sim, from);
-    }
-    if (stop_requested()) break;
-    if (k + 1 < scenario.stages.size()) from.stage_done = 0;
-  }
-  if (stop_requested()) checkpoints.write(sim, from);
-}
-
 // Whether every rank stops here (a signal on any; mpirun forwards them to all).
 int agreed_stop(const Communicator& comm) {
   std::int64_t signal_number = stop_requested();
@@ -106,13 +86,33 @@ int agreed_stop(const Communicator& comm) {
   return static_cast<int>(signal_number);
 }
 
-// The stages on several ranks, every rank alike: stops agreed, no checkpoints yet.
+// The signal that stops the run, 0 if none: on several ranks, agreed by all (collective, so
+// every rank asks as often, at the same points).
+int stop_signal(const Communicator* ranks) {
+  return ranks ? agreed_stop(*ranks) : stop_requested();
+}
+
+// Runs the stages from `from` on, with a checkpoint whenever one is due and when a signal
+// stops the run; `from` follows the run. On several ranks (`ranks`) every rank runs it alike,
+// every decision agreed: stops, due checkpoints (Checkpointing), failures (AgreedFailure).
 template <int D>
-void run_stages_on_ranks(Simulation<D>& sim, const Scenario& scenario, const Communicator& comm) {
-  for (std::size_t k = 0; k < scenario.stages.size() && !agreed_stop(comm); ++k) {
-    sim.begin_stage(k);
-    sim.run(scenario.stages[k].steps);
+void run_stages(Simulation<D>& sim, const Scenario& scenario, Checkpointing<D>& checkpoints,
+                RunPosition& from, const Communicator* ranks) {
+  const auto due = [&] { return checkpoints.due(sim.system().step); };
+  const auto stop = [&] { return stop_signal(ranks) != 0; };
+  for (std::size_t k = from.stage; k < scenario.stages.size() && !stop(); ++k) {
+    if (k != from.stage || from.stage_done == 0) sim.begin_stage(k);  // its settings take effect
+    from.stage = k;
+    while (from.stage_done < scenario.stages[k].steps && !stop()) {
+      const std::int64_t before = sim.system().step;
+      sim.run(scenario.stages[k].steps - from.stage_done, due);
+      from.stage_done += sim.system().step - before;
+      if (!stop() && due()) checkpoints.write(sim, from);
+    }
+    if (stop()) break;
+    if (k + 1 < scenario.stages.size()) from.stage_done = 0;
   }
+  if (stop()) checkpoints.write(sim, from);
 }
 
 // A rank that fails during a run over several ranks, while the others may wait for it in a
@@ -139,18 +139,50 @@ struct OutputsAgreement {
   }
 };
 
-// A rank other than 0 of a run over several ranks: the same collective steps as rank 0's run,
-// without outputs.
+// Continues `sim` from a checkpoint's engine section. On several ranks (collective) a state
+// that does not fit is refused on every rank (rank 0 says why, main).
 template <int D>
-int follow_run(Simulation<D>& sim, const Scenario& scenario, const Communicator& comm) {
+void restore_from(Simulation<D>& sim, const LoadedCheckpoint& checkpoint,
+                  const Communicator* ranks) {
+  std::string problem;
+  try {
+    if (const std::string* layout = checkpoint.checkpoint.find("layout"))
+      sim.set_resume_layout(*layout);
+    StateReader state(*checkpoint.checkpoint.find("engine"));
+    sim.restore(state);
+  } catch (const RunError& e) {
+    problem = e.what();
+  }
+  const bool refused = ranks ? ranks->any(!problem.empty()) : !problem.empty();
+  if (refused) throw CheckpointError(fmt::format("checkpoint {}: {}", checkpoint.path, problem));
+}
+
+// A rank other than 0 of a run over several ranks: the same collective steps as rank 0's run,
+// without outputs. A failure every rank agreed on ends it with rank 0 (which says why): the
+// last good state goes to rank 0.
+template <int D>
+int follow_run(Simulation<D>& sim, const Scenario& scenario, const Communicator& comm,
+               const ResumeFrom* resume) {
   std::int64_t outputs = 0;
   comm.max_in_place({&outputs, 1});
   if (outputs != 0) return static_cast<int>(outputs);
+  Checkpointing<D> checkpoints(scenario.output.checkpoint, "", 0);  // rank 0 writes them
+  checkpoints.set_ranks(comm);
+  RunPosition position;
+  position.first_step = sim.system().step;
+  if (resume) {
+    sim.begin_stage(resume->checkpoint.position.stage);
+    restore_from(sim, resume->checkpoint, &comm);
+    position = resume->checkpoint.position;
+  }
   try {
     sim.setup();
-    run_stages_on_ranks(sim, scenario, comm);
+    run_stages(sim, scenario, checkpoints, position, &comm);
     if (const int signal_number = agreed_stop(comm)) return 128 + signal_number;
     sim.finish();
+  } catch (const AgreedFailure& e) {
+    if (e.unstable) (void)sim.gathered_last_good();
+    return e.unstable ? kUnstable : kFailed;
   } catch (const std::exception& e) {
     end_every_rank(comm, sim, e);
   }
@@ -173,18 +205,12 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
   const Communicator& comm = Communicator::world();
   std::optional<ProcessorGrid<D>> grid;
   if (comm.size() > 1) {
-    if (scenario.output.checkpoint.every > 0)
-      throw InputError(
-          "output.checkpoint.every: checkpoints of runs over several MPI ranks are "
-          "not written yet (docs/engine.md, Distributed runs)",
-          scenario.output.checkpoint.origin.of("every"),
-          "run on one rank, or without [output.checkpoint] every");
     grid = distribute_simulation(sim, comm, options.processors);
     sim.set_balance_every(options.balance_every);
   }
   // The last input checks: nothing is written before they pass.
   prepare_from_scenario(sim, scenario);
-  if (grid && !comm.root()) return follow_run(sim, scenario, comm);
+  if (grid && !comm.root()) return follow_run(sim, scenario, comm, resume);
   if (grid) agreement.comm = &comm;
   const std::optional<UnitsReport> units = scenario_units(scenario);
   const double tau_si = units ? units->units.time() : 0.0;
@@ -295,16 +321,14 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
   }
 
   Checkpointing<D> checkpoints(scenario.output.checkpoint, dir, scenario_hash(scenario));
+  const Communicator* ranks = grid ? &comm : nullptr;
+  if (ranks) checkpoints.set_ranks(comm);
   if (resume) {
     for (const std::string& reason : resume->checkpoint.rejected)
       std::cerr << "warning: " << reason << "; using an older checkpoint\n";
     sim.begin_stage(position.stage);  // the settings of the stage the checkpoint is in
-    StateReader state(*resume->checkpoint.checkpoint.find("engine"));
-    try {
-      sim.restore(state);
-    } catch (const RunError& e) {
-      throw CheckpointError(fmt::format("checkpoint {}: {}", resume->checkpoint.path, e.what()));
-    }
+    if (ranks) agreement.tell(0);     // the others restore with rank 0 (collective)
+    restore_from(sim, resume->checkpoint, ranks);
   }
   if (!options.quiet) {
     if (resume)
@@ -326,11 +350,8 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
   int status = 0;
   try {
     sim.setup();  // a resumed run is set up already
-    if (grid)
-      run_stages_on_ranks(sim, scenario, comm);
-    else
-      run_stages(sim, scenario, checkpoints, position);
-    if (const int signal_number = grid ? agreed_stop(comm) : stop_requested()) {
+    run_stages(sim, scenario, checkpoints, position, ranks);
+    if (const int signal_number = stop_signal(ranks)) {
       // Outputs stay as they are (every line and frame so far is flushed; growing files keep
       // their .part names), so the directory shows truthfully how far the run came, and the
       // checkpoint just written lets `macromd resume` go on from here.
@@ -342,10 +363,18 @@ int run_scenario(const Scenario& scenario, const RunOptions& options, const Resu
       sim.finish();
       manifest.status = "completed";
     }
+  } catch (const AgreedFailure& e) {
+    // Every rank knows of it and waits for rank 0 here: the manifest and last good state as a
+    // serial run writes them.
+    manifest.status = e.unstable ? "unstable" : "failed";
+    manifest.error = e.what();
+    if (e.unstable)
+      manifest.error += write_last_good(sim, sim.gathered_last_good(), in_dir("last_good.extxyz"));
+    status = e.unstable ? kUnstable : kFailed;
   } catch (const InstabilityError& e) {
     if (grid) end_every_rank(comm, sim, e);
     manifest.status = "unstable";
-    manifest.error = e.what() + write_last_good(sim, in_dir("last_good.extxyz"));
+    manifest.error = e.what() + write_last_good(sim, sim.last_good(), in_dir("last_good.extxyz"));
     status = kUnstable;
   } catch (const std::exception& e) {
     if (grid) end_every_rank(comm, sim, e);
@@ -433,16 +462,27 @@ int resume_command(const ResumeOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   // The run as it was resolved when it started: edits of the scenario file since change nothing.
   const Scenario scenario = load_scenario(resolved, {});
-  ResumeFrom from{options.run_dir, load_checkpoint(options.run_dir, scenario.simulation.dimension,
-                                                   scenario_hash(scenario))};
+  // On several ranks rank 0 reads the checkpoint and sends it to the others.
+  ResumeFrom from{options.run_dir,
+                  load_checkpoint_on_ranks(Communicator::world(), options.run_dir,
+                                           scenario.simulation.dimension, scenario_hash(scenario))};
   RunOptions run;
   run.quiet = options.quiet;
   run.max_memory = options.max_memory;
   run.command_line = options.command_line;
   run.threads = options.threads;
-  OutputsAgreement serial;  // resume runs on one rank (main)
-  return with_dimension(scenario,
-                        [&]<int D>() { return run_scenario<D>(scenario, run, &from, serial); });
+  run.processors = options.processors;
+  OutputsAgreement agreement;
+  try {
+    return with_dimension(
+        scenario, [&]<int D>() { return run_scenario<D>(scenario, run, &from, agreement); });
+  } catch (const InputError&) {
+    agreement.tell(2);
+    throw;
+  } catch (const std::exception&) {
+    agreement.tell(1);
+    throw;
+  }
 }
 
 int run_command(const RunOptions& options) {

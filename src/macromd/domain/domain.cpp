@@ -9,7 +9,6 @@
 #include "macromd/core/instability_error.hpp"
 
 namespace macromd {
-namespace {
 
 template <int D>
 void require_finite_positions(const System<D>& system) {
@@ -22,8 +21,6 @@ void require_finite_positions(const System<D>& system) {
             "(reduce the timestep or check for overlapping particles)",
             system.step, p.id[i], kAxisName[d]));
 }
-
-}  // namespace
 
 template <int D>
 bool Domain<D>::needs_update(const System<D>& system) const {
@@ -60,5 +57,8 @@ void Domain<D>::sort_in_cell_order(System<D>& system) {
 
 template class Domain<2>;
 template class Domain<3>;
+
+template void require_finite_positions<2>(const System<2>&);
+template void require_finite_positions<3>(const System<3>&);
 
 }  // namespace macromd

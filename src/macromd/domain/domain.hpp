@@ -18,6 +18,11 @@
 
 namespace macromd {
 
+// Throws InstabilityError naming the first owned particle with a coordinate that is not finite
+// (the first thing Domain::update does; a distributed run checks it first on every rank).
+template <int D>
+void require_finite_positions(const System<D>& system);
+
 template <int D>
 class Domain {
  public:

@@ -4,11 +4,13 @@
 
 #include <bit>
 #include <cmath>
+#include <unordered_map>
 
 #include "macromd/core/error.hpp"
 #include "macromd/core/stop_request.hpp"
 #include "macromd/core/system_state.hpp"
 #include "macromd/domain/periodic_halo.hpp"
+#include "macromd/parallel/agreed_failure.hpp"
 #include "macromd/parallel/load_balance.hpp"
 #include "macromd/parallel/rank_bonds.hpp"
 #include "macromd/parallel/rank_halo.hpp"
@@ -235,6 +237,7 @@ void Simulation<D>::run_hook(Hook hook, bool observed) {
   const auto timer = timers_.time(Phase::kOperations);
   const StepContext<D> ctx = context(observed);
   for (StepOperation<D>* op : by_hook_[h]) {
+    if (comm_ && op->analyses_whole_system()) continue;  // on rank 0's gathered system
     switch (hook) {
       case kAfterDrift:
         op->after_drift(system_, ctx);
@@ -260,6 +263,8 @@ void Simulation<D>::rebuild_neighbors() {
     if (comm_ && balance_every_ > 0 &&
         (balances_ == 0 || system_.step - last_balance_step_ >= balance_every_))
       rebalance();
+    // A coordinate that is not finite on any rank is every rank's failure, before migration.
+    if (comm_) run_agreed(*comm_, [&] { require_finite_positions(system_); });
     domain_.update(system_);  // finite check, escapes removed, wrap, sort (a new sort epoch)
     // Every rank's broken bonds broken on all, before the exclusions are made anew.
     if (comm_ && !system_.bonds.empty()) share_broken_bonds(*comm_, system_.bonds, shared_broken_);
@@ -267,36 +272,56 @@ void Simulation<D>::rebuild_neighbors() {
   {
     const auto timer = timers_.time(Phase::kHalo);
     halo_->build(system_.particles, system_.box, range);
-    if (comm_ && !system_.bonds.empty()) check_bond_reach(*comm_, system_, range);
+    if (comm_ && !system_.bonds.empty())
+      run_agreed(*comm_, [&] { check_bond_reach(*comm_, system_, range); });
   }
   const auto timer = timers_.time(Phase::kNeighbor);
   neighbors_.build(system_);
 }
 
 template <int D>
-void Simulation<D>::update_neighbors() {
+bool Simulation<D>::update_neighbors() {
   bool stale = false;
+  std::exception_ptr failure;  // on several ranks: a particle moved too far, told to all below
   {
     const auto timer = timers_.time(Phase::kNeighbor);
-    stale = neighbors_.stale(system_);
+    if (!comm_) {
+      stale = neighbors_.stale(system_);
+    } else {
+      try {
+        stale = neighbors_.stale(system_);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    }
   }
   if (!stale || comm_) {
     const auto timer = timers_.time(Phase::kDomain);
     stale = stale || domain_.needs_update(system_);
-    if (comm_) stale = comm_->any(stale);  // every rank rebuilds, or none
+    if (comm_) {  // every rank rebuilds, or none; every rank fails, or none
+      std::int64_t flags[2] = {stale ? 1 : 0, failure ? 1 : 0};
+      comm_->max_in_place(flags);
+      if (flags[1] != 0) agree_on_failure(*comm_, failure);
+      stale = flags[0] != 0;
+    }
   }
   if (stale) {
     rebuild_neighbors();
     last_good_.take(system_);  // positions just checked finite by the domain step
-    return;
+    return true;
   }
   const auto timer = timers_.time(Phase::kHalo);
   halo_->update(system_.particles);
+  return false;
 }
 
 template <int D>
-void Simulation<D>::compute_forces(bool tally) {
+void Simulation<D>::compute_forces(bool tally, bool agreed) {
   const auto timer = timers_.time(Phase::kForce);
+  if (comm_ && agreed) {
+    run_agreed(*comm_, [&] { forces_.compute(system_, neighbors_, tally); });
+    return;
+  }
   forces_.compute(system_, neighbors_, tally);
 }
 
@@ -312,11 +337,17 @@ void Simulation<D>::notify_gathered(std::int64_t last_step, bool with_state) {
     sum_on_root(*comm_, energies);
     for (std::size_t k = 0; k < terms->size(); ++k) (*terms)[k].energy = energies[k];
   }
-  if (!comm_->root()) return;
-  StepInfo<D> info{settings_.dt, &gathered_.velocity, neighbors_.rebuilds(), last_step};
-  for (const auto& op : operations_) op->publish(info);
-  for (const auto& o : observers_)
-    if (o->due(system_.step)) o->observe(gathered_.system, info);
+  // Rank 0 observes; a failure there (a write refused) is every rank's.
+  run_agreed(*comm_, [&] {
+    if (!comm_->root()) return;
+    const StepContext<D> whole{integrator_.dt(), settings_.seed, &integrator_, true, &kOneRank};
+    for (const auto& op : operations_)
+      if (op->analyses_whole_system()) op->end_of_step(gathered_.system, whole);
+    StepInfo<D> info{settings_.dt, &gathered_.velocity, neighbors_.rebuilds(), last_step};
+    for (const auto& op : operations_) op->publish(info);
+    for (const auto& o : observers_)
+      if (o->due(system_.step)) o->observe(gathered_.system, info);
+  });
 }
 
 template <int D>
@@ -382,10 +413,10 @@ void Simulation<D>::run(std::int64_t steps, const std::function<bool()>& pause_a
       const auto timer = timers_.time(Phase::kIntegrate);
       integrator_.finish_step(system_);  // reflecting faces; the clock reads n+1
     }
-    run_hook(kAfterIntegrate, false);  // rescaling thermostat
-    update_neighbors();                // domain, halo and list if stale; else ghosts follow
+    run_hook(kAfterIntegrate, false);         // rescaling thermostat
+    const bool rebuilt = update_neighbors();  // domain, halo, list if stale; else ghosts follow
     const Due due = agreed_due_at(system_.step);
-    compute_forces(due.state);       // F(n+1); energies and virials if observed
+    compute_forces(due.state, rebuilt && !system_.bonds.empty());  // F(n+1); tallies if observed
     run_hook(kAfterForce, due.any);  // Langevin forces; books of walls and tools
     run_hook(kEndOfStep, due.any);   // explosions; damage
     if (due.any) notify(last, due.state);
@@ -398,7 +429,9 @@ void Simulation<D>::finish() {
   if (comm_) {
     if (!system_.bonds.empty()) share_broken_bonds(*comm_, system_.bonds, shared_broken_);
     gather_system(*comm_, system_, velocity_scratch_, gathered_);
-    for (const auto& o : observers_) o->finish(gathered_.system);
+    run_agreed(*comm_, [&] {
+      for (const auto& o : observers_) o->finish(gathered_.system);
+    });
     return;
   }
   for (const auto& o : observers_) o->finish(system_);
@@ -406,11 +439,66 @@ void Simulation<D>::finish() {
 
 template <int D>
 void Simulation<D>::write_state(StateWriter& out) const {
+  if (comm_) {
+    write_gathered_state(out);
+    return;
+  }
   write_system_state(out, system_);
   out.tag("clock");
   out.put(integrator_.origin_step());
   out.put(integrator_.origin_time());
   neighbors_.write_state(out);
+  write_operations_state(out);
+}
+
+template <int D>
+void Simulation<D>::write_gathered_state(StateWriter& out) const {
+  const Particles<D>& p = system_.particles;
+  GatheredSystem<D> whole;
+  gather_system(*comm_, system_, Columns<D>{}, whole);
+  struct AtBuild {
+    std::int64_t id;
+    double x[D];
+  };
+  typename NeighborList<D>::SavedState list = neighbors_.saved_state();
+  std::vector<AtBuild> mine(p.n_local());
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    mine[i].id = p.id[i];
+    for (int d = 0; d < D; ++d) mine[i].x[d] = list.x_at_build[d][i];
+  }
+  const std::vector<AtBuild> at_build = gather_by_id(*comm_, mine);
+  std::vector<std::int64_t> broken;  // a bond broken on a rank may not be shared yet
+  for (std::size_t k = 0; k < system_.bonds.size(); ++k)
+    if (system_.bonds[k].broken) broken.push_back(static_cast<std::int64_t>(k));
+  const auto broken_on_ranks = comm_->gather(as_bytes_of(broken));
+  // Each rank counts its own exclusion changes; both counts only grow, so their sums differ
+  // exactly when some rank's list is stale for a broken bond.
+  std::int64_t changes[2] = {system_.exclusion_changes, list.exclusion_changes_at_build};
+  comm_->sum_in_place(changes);
+  std::int64_t stride = static_cast<std::int64_t>(list.stride);
+  comm_->max_in_place({&stride, 1});
+  if (!comm_->root()) return;
+
+  whole.system.exclusion_changes = changes[0];
+  for (const auto& bytes : broken_on_ranks)
+    for (const std::int64_t k : records_of<std::int64_t>(bytes))
+      whole.system.bonds[static_cast<std::size_t>(k)].broken = true;
+  write_system_state(out, whole.system);
+  out.tag("clock");
+  out.put(integrator_.origin_step());
+  out.put(integrator_.origin_time());
+  list.stride = static_cast<std::uint64_t>(stride);
+  list.exclusion_changes_at_build = changes[1];
+  for (int d = 0; d < D; ++d) {
+    list.x_at_build[d].resize(at_build.size());
+    for (std::size_t i = 0; i < at_build.size(); ++i) list.x_at_build[d][i] = at_build[i].x[d];
+  }
+  NeighborList<D>::write_state(out, list);
+  write_operations_state(out);
+}
+
+template <int D>
+void Simulation<D>::write_operations_state(StateWriter& out) const {
   out.put<std::uint64_t>(operations_.size());
   for (const auto& op : operations_) {
     out.tag(op->name());
@@ -426,6 +514,44 @@ void Simulation<D>::write_state(StateWriter& out) const {
   }
 }
 
+// Keeps owned particles keep[0], keep[1], ... in that order, with their forces (which
+// Particles' own reordering leaves alone: it runs before forces are known) and entries of `at`.
+template <int D>
+void keep_in_order(Particles<D>& p, const std::vector<std::uint32_t>& keep, Columns<D>& at) {
+  Columns<D> f, kept_at;
+  for (int d = 0; d < D; ++d)
+    for (const std::uint32_t i : keep) {
+      f[d].push_back(p.f[d][i]);
+      kept_at[d].push_back(at[d][i]);
+    }
+  std::vector<char> others(p.n_local(), 1);
+  for (const std::uint32_t i : keep) others[i] = 0;
+  // After the removal the kept particles are in increasing old index: old index i is at
+  // new_index[i]; then particle k of `keep` is moved to k.
+  std::vector<std::uint32_t> new_index(p.n_local(), 0);
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < p.n_local(); ++i)
+    if (!others[i]) new_index[i] = next++;
+  p.remove_flagged(others);
+  std::vector<std::uint32_t> order(keep.size());
+  for (std::size_t k = 0; k < keep.size(); ++k) order[k] = new_index[keep[k]];
+  p.permute(order);
+  for (int d = 0; d < D; ++d) p.f[d] = std::move(f[d]);
+  at = std::move(kept_at);
+}
+
+// The particles whose positions `at` lie in this rank's sub-domain, in their order.
+template <int D>
+void keep_owned_at(Particles<D>& p, Columns<D>& at, const ProcessorGrid<D>& grid) {
+  std::vector<std::uint32_t> keep;
+  for (std::size_t i = 0; i < p.n_local(); ++i) {
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = at[d][i];
+    if (grid.owner_of(x) == grid.rank) keep.push_back(static_cast<std::uint32_t>(i));
+  }
+  keep_in_order<D>(p, keep, at);
+}
+
 template <int D>
 void Simulation<D>::restore(StateReader& in) {
   if (!prepared_) prepare();
@@ -436,14 +562,90 @@ void Simulation<D>::restore(StateReader& in) {
   integrator_.set_clock_origin(origin_step, origin_time);
   const double range = neighbors_.cutoff() + neighbors_.skin();
   // The rows of the last build, from the positions it saw: the same ghosts, the same order.
-  neighbors_.restore(in, system_, [&] { halo_->build(system_.particles, system_.box, range); });
+  const auto make_ghosts = [&] { halo_->build(system_.particles, system_.box, range); };
+  if (comm_) {
+    typename NeighborList<D>::SavedState list = NeighborList<D>::read_state(in);
+    if (list.x_at_build[0].size() != system_.particles.n_local())
+      throw RunError("the saved neighbour list is of another number of particles");
+    if (!own_as_laid_out(list.x_at_build))
+      keep_owned_at<D>(system_.particles, list.x_at_build, *grid_);
+    neighbors_.restore(std::move(list), system_, make_ghosts);
+  } else {
+    neighbors_.restore(in, system_, make_ghosts);
+  }
   halo_->update(system_.particles);  // the ghosts follow today's positions
+  read_operations_state(in);
+  last_good_.take(system_);
+  ready_ = true;
+}
+
+template <int D>
+void Simulation<D>::write_layout(StateWriter& out) const {
+  const std::vector<std::int64_t> mine(
+      system_.particles.id.begin(),
+      system_.particles.id.begin() + static_cast<std::ptrdiff_t>(system_.particles.n_local()));
+  const auto all = comm_->gather(as_bytes_of(mine));
+  if (!comm_->root()) return;
+  out.tag("layout");
+  out.put<std::int32_t>(comm_->size());
+  out.put_vector(std::vector<int>(grid_->dims.begin(), grid_->dims.end()));
+  for (int d = 0; d < D; ++d) out.put_vector(grid_->cuts[d]);
+  out.put(balance_every_);
+  out.put(balances_);
+  out.put(last_balance_step_);
+  for (const auto& bytes : all) out.put_vector(records_of<std::int64_t>(bytes));
+}
+
+template <int D>
+bool Simulation<D>::own_as_laid_out(Columns<D>& at) {
+  if (resume_layout_.empty()) return false;
+  StateReader in(resume_layout_);
+  in.expect("layout");
+  if (in.get<std::int32_t>() != comm_->size()) return false;
+  if (in.get_vector<int>() != std::vector<int>(grid_->dims.begin(), grid_->dims.end()))
+    return false;
+  std::array<std::vector<double>, D> cuts;
+  for (int d = 0; d < D; ++d) cuts[d] = in.get_vector<double>();
+  const auto balance_every = in.get<std::int64_t>();
+  const auto balances = in.get<std::int64_t>();
+  const auto last_balance_step = in.get<std::int64_t>();
+  std::vector<std::int64_t> ids;
+  for (int r = 0; r <= comm_->rank(); ++r) ids = in.get_vector<std::int64_t>();
+  // Every particle read (all ranks'), by id; this rank's in the saved order.
+  Particles<D>& p = system_.particles;
+  std::unordered_map<std::int64_t, std::uint32_t> index;
+  for (std::size_t i = 0; i < p.n_local(); ++i)
+    index.emplace(p.id[i], static_cast<std::uint32_t>(i));
+  std::vector<std::uint32_t> keep;
+  for (const std::int64_t id : ids) {
+    const auto it = index.find(id);
+    if (it == index.end())
+      throw RunError(fmt::format("the saved layout names particle {}, not in the state", id));
+    keep.push_back(it->second);
+  }
+  keep_in_order<D>(p, keep, at);
+  bool cut = false;
+  for (int d = 0; d < D; ++d) cut = cut || !cuts[d].empty();
+  if (cut) {
+    grid_->set_cuts(cuts);
+    rank_migration_->set_grid(*grid_);
+    rank_halo_->set_grid(*grid_);
+  }
+  if (balance_every_ == 0) balance_every_ = balance_every;
+  balances_ = balances;
+  last_balance_step_ = last_balance_step;
+  return true;
+}
+
+template <int D>
+void Simulation<D>::read_operations_state(StateReader& in) {
   if (in.get<std::uint64_t>() != operations_.size())
     throw RunError("the saved state has another set of step operations");
   for (const auto& op : operations_) {
     in.expect(op->name());
     op->read_state(in);
   }
+  if (comm_ && !comm_->root()) return;  // the observers are rank 0's
   std::uint64_t kept = 0;
   for (const auto& o : observers_) kept += o->in_checkpoint();
   if (in.get<std::uint64_t>() != kept) throw RunError("the saved state has another set of outputs");
@@ -453,8 +655,44 @@ void Simulation<D>::restore(StateReader& in) {
     o->read_state(in, system_);
   }
   if (!in.at_end()) throw RunError("the saved state has more bytes than this run reads");
-  last_good_.take(system_);
-  ready_ = true;
+}
+
+template <int D>
+LastGoodState<D> Simulation<D>::gathered_last_good() const {
+  if (!comm_) return last_good_;
+  struct Record {
+    std::int64_t id;
+    double x[D], v[D];
+    std::int32_t species, group;
+  };
+  const LastGoodState<D>& mine = last_good_;
+  std::vector<Record> records(mine.id.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    records[i].id = mine.id[i];
+    for (int d = 0; d < D; ++d) {
+      records[i].x[d] = mine.x[d][i];
+      records[i].v[d] = mine.v[d][i];
+    }
+    records[i].species = mine.species[i];
+    records[i].group = mine.group[i];
+  }
+  const std::vector<Record> all = gather_by_id(*comm_, records);
+  std::int64_t steps[2] = {mine.step, -mine.step};  // the latest and the earliest
+  comm_->max_in_place(steps);
+  LastGoodState<D> whole;
+  if (!comm_->root() || steps[0] != -steps[1] || mine.empty()) return whole;
+  for (const Record& r : all) {
+    for (int d = 0; d < D; ++d) {
+      whole.x[d].push_back(r.x[d]);
+      whole.v[d].push_back(r.v[d]);
+    }
+    whole.id.push_back(r.id);
+    whole.species.push_back(r.species);
+    whole.group.push_back(r.group);
+  }
+  whole.step = mine.step;
+  whole.time = mine.time;
+  return whole;
 }
 
 template class Simulation<2>;

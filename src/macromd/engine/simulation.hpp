@@ -83,11 +83,29 @@ class Simulation {
   [[nodiscard]] const std::vector<std::int64_t>& rank_particles() const { return rank_particles_; }
   // The state a checkpoint keeps, between two steps: the system, the clock's origin, the
   // neighbour list (neighbor/neighbor_list.hpp), every step operation's and every observer's.
+  // On several ranks it is collective and the same as a serial run's, so that it resumes on any
+  // number of ranks: every rank's particles and their positions at the last neighbour-list
+  // build gathered in id order, the bonds broken on any rank, and rank 0's operations (whose
+  // state is the same on every rank) and observers; rank 0 alone fills `out`.
   void write_state(StateWriter& out) const;
   // Continues from a state written by write_state, in place of setup(): after prepare() of the
   // same scenario, with its operations and observers added in the same order and the stage in
-  // effect begun. Throws RunError when the state does not fit.
+  // effect begun. Throws RunError when the state does not fit. On several ranks (collective)
+  // every rank reads the whole state, written on any number of ranks, and keeps the particles
+  // whose positions at the last build lie in its sub-domain, as that build would have placed
+  // them; observers (rank 0's) read theirs on rank 0.
   void restore(StateReader& in);
+  // On several ranks (collective): which particles each rank owns, in its order, the grid's
+  // faces and the balance's books, for a resume on as many ranks (set_resume_layout); rank 0
+  // alone fills `out`. A checkpoint keeps it beside the state, which does not depend on it.
+  void write_layout(StateWriter& out) const;
+  // Before restore() on several ranks: the layout written by a run on as many ranks with the
+  // same processor grid makes each rank own the particles it owned, in their order, so that the
+  // resumed run is bitwise the uninterrupted one; another rank count or grid ignores it.
+  void set_resume_layout(std::string bytes) { resume_layout_ = std::move(bytes); }
+  // The last good state of every rank, gathered on rank 0 in id order (collective; empty
+  // elsewhere, or when the ranks did not take theirs at the same step). A serial run's own.
+  [[nodiscard]] LastGoodState<D> gathered_last_good() const;
 
   // Adds a step operation; its hooks run after those of the operations added before it.
   void add_operation(std::unique_ptr<StepOperation<D>> operation);
@@ -119,14 +137,21 @@ class Simulation {
   void validate_start_distances_on_all_ranks() const;
   void notify_gathered(std::int64_t last_step, bool with_state);
   [[nodiscard]] StepContext<D> context(bool observed) const;
-  // The domain, halo and neighbour phases when the list is stale; else the ghosts follow.
-  void update_neighbors();
+  // The domain, halo and neighbour phases when the list is stale, and then returns true; else
+  // the ghosts follow.
+  bool update_neighbors();
   void rebuild_neighbors();
   // Moves the grid's faces to balance the ranks' costs (collective; before a domain step).
   void rebalance();
   // Every rank's work seconds and particles to rank 0 (collective).
   void gather_rank_times();
-  void compute_forces(bool tally);
+  // `agreed`: on several ranks, a failure on any rank (a bond across a periodic face, found
+  // when the bonds are laid out anew after a rebuild) is every rank's (parallel/agreed_failure).
+  void compute_forces(bool tally, bool agreed = false);
+  void write_gathered_state(StateWriter& out) const;
+  // The step operations' and observers' parts of write_state and restore.
+  void write_operations_state(StateWriter& out) const;
+  void read_operations_state(StateReader& in);
   void run_hook(Hook hook, bool observed);
   void notify(std::int64_t last_step, bool with_state);
 
@@ -156,6 +181,10 @@ class Simulation {
   std::int64_t last_balance_step_ = 0;
   std::vector<double> rank_work_;
   std::vector<std::int64_t> rank_particles_;
+  std::string resume_layout_;  // set_resume_layout
+  // Keeps the particles the resume layout gives this rank (returns false when it does not
+  // apply), with their entries of `at` (positions at the last build), in the saved order.
+  bool own_as_laid_out(Columns<D>& at);
 };
 
 // Two particles that start too close, by global id: an InputError that callers who know where

@@ -72,6 +72,11 @@ class StepOperation {
   virtual void after_force(System<D>& /*system*/, const StepContext<D>& /*context*/) {}
   virtual void end_of_step(System<D>& /*system*/, const StepContext<D>& /*context*/) {}
 
+  // Whether this operation only analyses the system for observers, at its end_of_step, and
+  // changes nothing in it (damage tracking, whose books are kept by particle id over the whole
+  // system): on several ranks the engine then runs its end_of_step on rank 0 alone, on the
+  // system gathered in id order for observers, instead of on each rank's part.
+  [[nodiscard]] virtual bool analyses_whole_system() const { return false; }
   // Hands observers what they may read of this operation (StepInfo's tools, damage).
   virtual void publish(StepInfo<D>& /*info*/) const {}
   // Its settings in stage `stage`, as ", ..." for `macromd check` ("" if it has none there).

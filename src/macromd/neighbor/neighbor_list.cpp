@@ -105,27 +105,54 @@ void NeighborList<D>::write_state(StateWriter& out) const {
 }
 
 template <int D>
+typename NeighborList<D>::SavedState NeighborList<D>::saved_state() const {
+  return {rebuilds_, stride_, exclusion_changes_at_build_, x_at_build_};
+}
+
+template <int D>
+void NeighborList<D>::write_state(StateWriter& out, const SavedState& state) {
+  out.tag("neighbor list");  // the bytes of write_state(out) above
+  out.put(state.rebuilds);
+  out.put(state.stride);
+  out.put(state.exclusion_changes_at_build);
+  for (int d = 0; d < D; ++d) out.put_vector(state.x_at_build[d]);
+}
+
+template <int D>
+typename NeighborList<D>::SavedState NeighborList<D>::read_state(StateReader& in) {
+  in.expect("neighbor list");
+  SavedState state;
+  state.rebuilds = in.get<std::int64_t>();
+  state.stride = in.get<std::uint64_t>();
+  state.exclusion_changes_at_build = in.get<std::int64_t>();
+  for (int d = 0; d < D; ++d) state.x_at_build[d] = in.get_vector<double>();
+  return state;
+}
+
+template <int D>
 void NeighborList<D>::restore(StateReader& in, System<D>& system,
                               const std::function<void()>& make_ghosts) {
-  in.expect("neighbor list");
-  const auto rebuilds = in.get<std::int64_t>();
-  stride_ = in.get<std::uint64_t>();
-  const auto exclusion_changes_at_build = in.get<std::int64_t>();
+  restore(read_state(in), system, make_ghosts);
+}
+
+template <int D>
+void NeighborList<D>::restore(SavedState state, System<D>& system,
+                              const std::function<void()>& make_ghosts) {
+  stride_ = state.stride;
   auto& p = system.particles;
   const std::size_t n = p.n_local();
   std::array<std::vector<double>, D> now;
   for (int d = 0; d < D; ++d) {
-    std::vector<double> at_build = in.get_vector<double>();
-    if (at_build.size() != n || p.x[d].size() != n)
+    if (state.x_at_build[d].size() != n || p.x[d].size() != n)
       throw RunError("the saved neighbour list is of another number of particles");
     now[d] = std::move(p.x[d]);
-    p.x[d] = std::move(at_build);
+    p.x[d] = std::move(state.x_at_build[d]);
   }
   make_ghosts();
   build(system);
   for (int d = 0; d < D; ++d) std::copy(now[d].begin(), now[d].end(), p.x[d].begin());
-  rebuilds_ = rebuilds;
-  exclusion_changes_at_build_ = exclusion_changes_at_build;
+  rebuilds_ = state.rebuilds;
+  exclusion_changes_at_build_ = state.exclusion_changes_at_build;
 }
 
 template <int D>

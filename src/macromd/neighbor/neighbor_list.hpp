@@ -63,6 +63,19 @@ class NeighborList {
   // `make_ghosts` is called with the owned positions set to them.
   void write_state(StateWriter& out) const;
   void restore(StateReader& in, System<D>& system, const std::function<void()>& make_ghosts);
+  // The same, in parts, for a distributed run, whose checkpoint holds the list of every rank's
+  // particles in id order (parallel/, engine/simulation.cpp): each rank reads it whole, keeps
+  // its own particles' entries and restores from them.
+  struct SavedState {
+    std::int64_t rebuilds = 0;
+    std::uint64_t stride = 0;
+    std::int64_t exclusion_changes_at_build = 0;
+    std::array<std::vector<double>, D> x_at_build;  // in the owned particles' order
+  };
+  [[nodiscard]] SavedState saved_state() const;
+  static void write_state(StateWriter& out, const SavedState& state);
+  [[nodiscard]] static SavedState read_state(StateReader& in);
+  void restore(SavedState state, System<D>& system, const std::function<void()>& make_ghosts);
 
   // Number of neighbours of owned particle i, and the m-th of them.
   [[nodiscard]] std::uint32_t count(std::size_t i) const { return count_[i]; }

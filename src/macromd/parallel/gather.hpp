@@ -6,6 +6,9 @@
 // whatever the number of ranks; a sum rank 0 takes over it runs in id order, so it does not
 // depend on the rank count either. The price is O(N) memory and traffic on rank 0 on steps an
 // observer is due.
+#include <algorithm>
+#include <vector>
+
 #include "macromd/core/system.hpp"
 #include "macromd/parallel/communicator.hpp"
 
@@ -22,6 +25,21 @@ struct GatheredSystem {
 template <int D>
 void gather_system(const Communicator& comm, const System<D>& local,
                    const NoDeduce<Columns<D>>& velocity, GatheredSystem<D>& out);
+
+// Every rank's records (trivially copyable, with an `id` member) on rank 0, in increasing id
+// order; empty elsewhere. Collective.
+template <typename Record>
+[[nodiscard]] std::vector<Record> gather_by_id(const Communicator& comm,
+                                               const std::vector<Record>& mine) {
+  std::vector<Record> records;
+  for (const auto& bytes : comm.gather(as_bytes_of(mine))) {
+    const std::vector<Record> part = records_of<Record>(bytes);
+    records.insert(records.end(), part.begin(), part.end());
+  }
+  std::sort(records.begin(), records.end(),
+            [](const Record& a, const Record& b) { return a.id < b.id; });
+  return records;
+}
 
 // Sums each rank's values element-wise on rank 0, adding the ranks in rank order (every rank
 // must pass as many); the result is left in `values` on rank 0.
