@@ -15,15 +15,18 @@ Distributed runs; docs/reliability.md).
    with one message.
 5. Damage, coordination and fragments (damage2d) on 2 and 4 ranks equal the serial run's: the
    fragments columns exactly, coordination and damage of every particle (by id) exactly.
-6. A rank that fails mid-run: unstable on 2 ranks exits 3 with one message, the manifest says
-   `unstable` and last_good.extxyz holds every particle; a write refused on rank 0 (a file-size
-   limit) exits 1 with the manifest `failed` naming the file.
+6. A rank that fails mid-run: unstable on both ranks (unstable.toml) or on rank 1 alone
+   (unstable_one_rank.toml), on 2 ranks, exits 3 with one message naming the rank, the manifest
+   says `unstable` and last_good.extxyz holds every particle; a write refused on rank 0 (a
+   file-size limit set on the running rank 0 alone, since mpirun itself cannot run under one)
+   exits 1 with the manifest `failed` naming the file.
 """
 import argparse
 import csv
 import glob
 import json
 import os
+import resource
 import shutil
 import signal
 import subprocess
@@ -194,42 +197,73 @@ def resumes(t, name, writer_ranks, resume_ranks, every, at_step, out):
               f"{pos:.3g} sigma{' (thermo.csv bitwise equal)' if bitwise else ''}")
 
 
-def signal_test(t, out):
-    """SIGTERM to rank 1 alone: every rank stops at the same step, with a checkpoint."""
-    text = open(os.path.join(t.args.data, "lj2d.toml")).read().replace("steps = 100",
-                                                                          "steps = 4000")
-    scenario = os.path.join(out, "lj2d-long.toml")
-    with open(scenario, "w") as f:
-        f.write(text)
-    run_dir = os.path.join(out, "signal-np2")
+def rank_pids(mpirun_pid):
+    """{rank: pid} of the processes mpirun started."""
+    ranks = {}
+    for stat in glob.glob("/proc/[0-9]*/stat"):
+        try:
+            pid = int(stat.split("/")[2])
+            if int(open(stat).read().rsplit(") ", 1)[1].split()[1]) != mpirun_pid:
+                continue
+            env = open(f"/proc/{pid}/environ", "rb").read().split(b"\0")
+            for e in env:
+                if e.startswith(b"OMPI_COMM_WORLD_RANK="):
+                    ranks[int(e.split(b"=")[1])] = pid
+        except (OSError, IndexError, ValueError):
+            pass
+    return ranks
+
+
+def start_and_wait(t, scenario, run_dir, rows):
+    """Starts a 2-rank run and waits until its thermo has `rows` rows; returns (proc, ranks)."""
     cmd = t.mpirun + ["2", t.args.binary, "run", scenario, "--out", run_dir, "--quiet"]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     thermo = os.path.join(run_dir, "thermo.csv.part")
     deadline = time.time() + TIMEOUT
     while time.time() < deadline and proc.poll() is None:
-        if os.path.exists(thermo) and sum(1 for _ in open(thermo)) > 20:
+        if os.path.exists(thermo) and sum(1 for _ in open(thermo)) > rows:
             break
         time.sleep(0.05)
-    ranks = []
-    for stat in glob.glob("/proc/[0-9]*/stat"):
-        try:
-            fields = open(stat).read().split(") ")[1].split()
-            if int(fields[1]) == proc.pid:
-                ranks.append(int(stat.split("/")[2]))
-        except (OSError, IndexError, ValueError):
-            pass
-    ranks.sort()
-    check(len(ranks) == 2 and proc.poll() is None,
-          f"signal: expected 2 running ranks under mpirun, found {ranks}")
-    if len(ranks) != 2 or proc.poll() is not None:
+    ranks = rank_pids(proc.pid)
+    check(sorted(ranks) == [0, 1] and proc.poll() is None,
+          f"{run_dir}: expected 2 running ranks under mpirun, found {ranks}")
+    if sorted(ranks) != [0, 1] or proc.poll() is not None:
         proc.kill()
-        return
-    os.kill(ranks[1], signal.SIGTERM)
+        proc.communicate()
+        return None, None
+    return proc, ranks
+
+
+def wait_for(proc, label):
     try:
         _, err = proc.communicate(timeout=TIMEOUT)
+        return err
     except subprocess.TimeoutExpired:
         proc.kill()
-        check(False, "signal: a SIGTERM to one rank left the run hanging")
+        proc.communicate()
+        check(False, f"{label}: the run hangs")
+        return None
+
+
+def long_lj2d(t, out, steps, every):
+    text = open(os.path.join(t.args.data, "lj2d.toml")).read()
+    text = text.replace("steps = 100", f"steps = {steps}").replace("every = 50", f"every = {every}")
+    scenario = os.path.join(out, f"lj2d-{steps}-{every}.toml")
+    with open(scenario, "w") as f:
+        f.write(text)
+    return scenario
+
+
+def signal_test(t, out):
+    """SIGTERM to rank 1 alone: every rank stops at the same step, with a checkpoint."""
+    scenario = long_lj2d(t, out, 4000, 50)
+    run_dir = os.path.join(out, "signal-np2")
+    proc, ranks = start_and_wait(t, scenario, run_dir, 20)
+    if proc is None:
+        return
+    os.kill(ranks[1], signal.SIGTERM)
+    err = wait_for(proc, "signal")
+    if err is None:
         return
     check(proc.returncode == 143, f"signal: exit {proc.returncode}, expected 143: {err}")
     with open(os.path.join(run_dir, "manifest.json")) as f:
@@ -238,8 +272,10 @@ def signal_test(t, out):
     stopped = manifest.get("steps", -1)
     cps = glob.glob(os.path.join(run_dir, "checkpoints", "*.mdcp"))
     check(len(cps) == 1, f"signal: {len(cps)} checkpoints, expected the one of the signal")
+    said = [line for line in err.splitlines() if line.startswith("interrupted")]
+    check(len(said) == 1, f"signal: expected one line 'interrupted: ...': {err!r}")
     print(f"signal: SIGTERM to rank 1 stopped both ranks at step {stopped}, exit "
-          f"{proc.returncode}, {err.strip().splitlines()[-1] if err.strip() else ''}")
+          f"{proc.returncode}: {said[0] if said else ''}")
     if not t.ok(t.macromd(2, "resume", run_dir), "signal: resume on 2 ranks"):
         return
     ref = os.path.join(out, "signal-reference-np2")
@@ -320,42 +356,50 @@ def damage_test(t, out):
 
 
 def failure_tests(t, out):
-    run_dir = os.path.join(out, "unstable-np2")
-    r = t.macromd(2, "run", os.path.join(t.args.data, "unstable.toml"), "--out", run_dir)
-    if r is not None:
-        check(r.returncode == 3, f"unstable on 2 ranks: exit {r.returncode}, expected 3")
-        check(r.stderr.count("error:") == 1 and "went unstable" in r.stderr,
-              f"unstable on 2 ranks: expected one error: {r.stderr!r}")
+    for name, on_rank in [("unstable", ""), ("unstable_one_rank", "on rank 1 of 2: ")]:
+        run_dir = os.path.join(out, f"{name}-np2")
+        r = t.macromd(2, "run", os.path.join(t.args.data, name + ".toml"), "--out", run_dir)
+        if r is None:
+            continue
+        check(r.returncode == 3, f"{name} on 2 ranks: exit {r.returncode}, expected 3")
+        said = [line for line in r.stderr.splitlines() if line.startswith("error:")]
+        check(len(said) == 1 and f"error: {on_rank}the run went unstable" in said[0],
+              f"{name} on 2 ranks: expected one error '{on_rank}...': {r.stderr!r}")
         with open(os.path.join(run_dir, "manifest.json")) as f:
             manifest = json.load(f)
-        check(manifest["status"] == "unstable", f"unstable: status {manifest['status']}")
+        check(manifest["status"] == "unstable", f"{name}: status {manifest['status']}")
         good = os.path.join(run_dir, "last_good.extxyz")
-        check(os.path.exists(good), "unstable on 2 ranks: no last_good.extxyz")
+        check(os.path.exists(good), f"{name} on 2 ranks: no last_good.extxyz")
         if os.path.exists(good):
-            n = int(open(good).readline())
-            check(n == manifest["particles"],
-                  f"unstable: last_good.extxyz has {n} particles, the run {manifest['particles']}")
-            print(f"unstable on 2 ranks: exit 3, manifest unstable, last_good.extxyz with {n} "
-                  f"particles; {r.stderr.strip()}")
+            frame = read_extxyz(good)[0]
+            check(len(frame) == manifest["particles"],  # distinct ids
+                  f"{name}: last_good.extxyz has {len(frame)} particles, the run "
+                  f"{manifest['particles']}")
+            print(f"{name} on 2 ranks: exit 3, manifest unstable, last_good.extxyz with "
+                  f"{len(frame)} particles; {said[0] if said else ''}")
 
-    # A file-size limit that the trajectory exceeds on rank 0.
-    text = open(os.path.join(t.args.data, "lj2d.toml")).read().replace("every = 50", "every = 1")
-    scenario = os.path.join(out, "lj2d-every-step.toml")
-    with open(scenario, "w") as f:
-        f.write(text)
+    # A file-size limit on rank 0 alone, once it runs, that the trajectory soon exceeds.
+    scenario = long_lj2d(t, out, 4000, 5)
     run_dir = os.path.join(out, "write-fails-np2")
-    cmd = t.mpirun + ["2", t.args.binary, "run", scenario, "--out", run_dir, "--quiet"]
-    r = run(["bash", "-c", 'ulimit -f 256 && exec "$@"', "bash", *cmd])
-    if r is not None:
-        check(r.returncode == 1, f"write fails on 2 ranks: exit {r.returncode}, expected 1")
-        check(r.stderr.count("error:") == 1 and "trajectory" in r.stderr,
-              f"write fails on 2 ranks: expected one error naming the file: {r.stderr!r}")
-        with open(os.path.join(run_dir, "manifest.json")) as f:
-            manifest = json.load(f)
-        check(manifest["status"] == "failed" and "trajectory" in manifest.get("error", ""),
-              f"write fails: manifest {manifest['status']}: {manifest.get('error')}")
-        print(f"a write refused on rank 0 of 2: exit {r.returncode}, manifest "
-              f"{manifest['status']}: {manifest.get('error')}")
+    proc, ranks = start_and_wait(t, scenario, run_dir, 2)
+    if proc is None:
+        return
+    part = os.path.join(run_dir, "trajectory.extxyz.part")
+    limit = os.path.getsize(part) + 300000
+    resource.prlimit(ranks[0], resource.RLIMIT_FSIZE, (limit, limit))
+    err = wait_for(proc, "write fails")
+    if err is None:
+        return
+    check(proc.returncode == 1, f"write fails on 2 ranks: exit {proc.returncode}, expected 1")
+    said = [line for line in err.splitlines() if line.startswith("error:")]
+    check(len(said) == 1 and "trajectory.extxyz" in said[0],
+          f"write fails on 2 ranks: expected one error naming the file: {err!r}")
+    with open(os.path.join(run_dir, "manifest.json")) as f:
+        manifest = json.load(f)
+    check(manifest["status"] == "failed" and "trajectory.extxyz" in manifest.get("error", ""),
+          f"write fails: manifest {manifest['status']}: {manifest.get('error')}")
+    print(f"a write refused on rank 0 of 2: exit {proc.returncode}, manifest "
+          f"{manifest['status']}: {manifest.get('error')}")
 
 
 def main():
