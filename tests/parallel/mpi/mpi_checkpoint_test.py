@@ -8,9 +8,10 @@ Distributed runs; docs/reliability.md).
    resumed on 1, 2 and 4 ranks, and sheet2d's (bonds breaking across rank borders) on 1 and 4:
    the finished thermo.csv agrees with the uninterrupted run within 1e-10 relative (floor
    1e-12), counts exactly, the rows before the checkpoint byte for byte, the final positions
-   (by id) within 1e-7. A serial checkpoint resumed on 2 ranks likewise.
+   (by id) within 1e-7; on as many ranks (2), thermo.csv and trajectory byte for byte. A serial
+   checkpoint resumed on 2 ranks likewise.
 3. SIGTERM to one rank of a 2-rank run stops every rank at the same step with status 143 and a
-   checkpoint; resumed on 2 ranks, it completes with the rows of the uninterrupted run.
+   checkpoint; resumed on 2 ranks, it completes byte for byte as the uninterrupted run.
 4. Bad input: a checkpoint of another scenario, resumed on 2 ranks, exits 2 within the timeout
    with one message.
 5. Damage, coordination and fragments (damage2d) on 2 and 4 ranks equal the serial run's: the
@@ -193,6 +194,10 @@ def resumes(t, name, writer_ranks, resume_ranks, every, at_step, out):
         thermo = compare_thermo(ref, copy, label)
         pos = compare_positions(ref, copy, label)
         bitwise = same_bytes(os.path.join(ref, "thermo.csv"), os.path.join(copy, "thermo.csv"))
+        if ranks == writer_ranks:  # the layout section: the same particles, order and faces
+            check(bitwise and same_bytes(os.path.join(ref, "trajectory.extxyz"),
+                                         os.path.join(copy, "trajectory.extxyz")),
+                  f"{label}: not bitwise the uninterrupted run")
         print(f"{label}: thermo largest relative difference {thermo:.3g}, final positions "
               f"{pos:.3g} sigma{' (thermo.csv bitwise equal)' if bitwise else ''}")
 
@@ -300,7 +305,11 @@ def signal_test(t, out):
                 check(False, f"signal: step {ra[0]} {name}: {b} vs {a}")
             elif max(abs(x), abs(y)) > 1e-6:
                 worst = max(worst, abs(x - y) / max(abs(x), abs(y)))
-    print(f"signal: resumed on 2 ranks, the 100 steps after the signal agree within {worst:.3g}")
+    bitwise = all(same_bytes(os.path.join(ref, f), os.path.join(run_dir, f))
+                  for f in ["thermo.csv", "trajectory.extxyz"])
+    check(bitwise, "signal: resumed on as many ranks, the run is not bitwise the uninterrupted one")
+    print(f"signal: resumed on 2 ranks, the 100 steps after the signal agree within {worst:.3g}; "
+          f"thermo.csv and trajectory{' ' if bitwise else ' not '}bitwise equal")
 
 
 def other_scenario_test(t, out):

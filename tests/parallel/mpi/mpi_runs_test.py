@@ -7,9 +7,10 @@
    floor of 1e-12 for quantities that are zero up to round-off, such as the momentum); the
    trajectory has the serial frames, with the same ids in the same order; the manifest says
    how many ranks ran.
-2. Bad input: 4 ranks for a box that takes 3, and a scenario with fragment counts (not
-   distributed yet), must exit 2 within the timeout, with the message printed once (rank 0).
-3. A run that goes unstable on 2 ranks ends every rank with status 3 within the timeout.
+2. Bad input: 4 ranks for a box that takes 3 must exit 2 within the timeout, with the message
+   printed once (rank 0).
+3. A run that goes unstable on 2 ranks ends every rank with status 3 within the timeout
+   (more on failures, checkpoints and damage outputs: mpi_checkpoint_test.py).
 """
 import argparse
 import csv
@@ -136,8 +137,7 @@ def main():
             if extra:
                 check(manifest.get("processors") == "2x2", f"{label}: {manifest.get('processors')}")
 
-    for scenario, expect in [("too_small.toml", "takes at most 3 ranks"),
-                             ("fragments.toml", "fragment")]:
+    for scenario, expect in [("too_small.toml", "takes at most 3 ranks")]:
         out = os.path.join(args.out, "bad-" + scenario)
         r = run(mpirun + ["4", args.binary, "run", os.path.join(args.data, scenario), "--out", out,
                           "--quiet"])
@@ -155,8 +155,8 @@ def main():
                       out, "--quiet"])
     if r is not None:
         check(r.returncode == 3, f"unstable on 2 ranks: exit {r.returncode}, expected 3")
-        check("error on rank" in r.stderr and "went unstable" in r.stderr,
-              f"unstable on 2 ranks: no message naming the rank: {r.stderr!r}")
+        check(r.stderr.count("error:") == 1 and "went unstable" in r.stderr,
+              f"unstable on 2 ranks: expected one error: {r.stderr!r}")
         print(f"unstable on 2 ranks ended with status {r.returncode}")
 
     if failures:
