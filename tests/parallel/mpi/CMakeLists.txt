@@ -1,8 +1,8 @@
 # Tests that run under mpirun (MACROMD_MPI): the halo and migration against a serial reference
 # and failures agreed by every rank, on 2, 3 and 4 ranks, and whole runs through the binary
 # (mpi_runs_test.py; operations: mpi_operations_test.py; checkpoints, damage outputs and
-# failures: mpi_checkpoint_test.py). As root, OpenMPI
-# needs the two OMPI_ALLOW_RUN_AS_ROOT variables; 4 ranks on 2 cores need --oversubscribe.
+# failures: mpi_checkpoint_test.py). As root, OpenMPI needs the two OMPI_ALLOW_RUN_AS_ROOT
+# variables; 4 ranks on 2 cores need --oversubscribe.
 add_executable(test_parallel_mpi halo_migration_mpi.cpp load_balance_mpi.cpp agreed_failure_mpi.cpp)
 target_link_libraries(test_parallel_mpi PRIVATE macromd GTest::gtest)
 set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
