@@ -448,7 +448,15 @@ int run_loaded_scenario(const Scenario& scenario, const RunOptions& options) {
 int resume_command(const ResumeOptions& options) {
   const std::filesystem::path dir(options.run_dir);
   const std::string resolved = (dir / "scenario.resolved.toml").string();
-  if (!std::filesystem::exists(resolved))
+  const Communicator& comm = Communicator::world();
+  const bool seen = std::filesystem::exists(resolved);
+  // On several ranks every rank reads the resolved scenario: all must see the run directory.
+  if (const int blind = comm.min(seen ? comm.size() : comm.rank()); seen && blind < comm.size())
+    throw InputError(
+        fmt::format("rank {} of {} cannot see {}: a resume on several ranks needs "
+                    "the run directory on a file system every rank sees",
+                    blind, comm.size(), resolved));
+  if (!seen)
     throw InputError(fmt::format("'{}' is not a run directory of macromd: it has no {}",
                                  options.run_dir, "scenario.resolved.toml"));
   {
