@@ -31,6 +31,7 @@ add_test(NAME Parallel.CheckpointsDamageAndFailuresOnRanks
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_checkpoint_test.py
                  --binary $<TARGET_FILE:macromd_cli> --mpirun ${MPIEXEC_EXECUTABLE}
                  --data ${CMAKE_CURRENT_SOURCE_DIR}/../data
+                 --examples ${PROJECT_SOURCE_DIR}/examples
                  --out ${CMAKE_CURRENT_BINARY_DIR}/checkpoints)
 set_tests_properties(Parallel.CheckpointsDamageAndFailuresOnRanks PROPERTIES TIMEOUT 600
                      ENVIRONMENT "${MPI_TEST_ENV}")

@@ -5,7 +5,9 @@ Distributed runs; docs/reliability.md).
 1. A checkpoint changes nothing: lj2d on 2 ranks with a checkpoint every 40 steps writes the
    thermo.csv and trajectory of the run without, byte for byte.
 2. Its checkpoint of step 40 (the newer one removed, the manifest as a killed run leaves it)
-   resumed on 1, 2 and 4 ranks, and sheet2d's (bonds breaking across rank borders) on 1 and 4:
+   resumed on 1, 2 and 4 ranks, and on 1 and 4 ranks those of sheet2d (bonds breaking across
+   rank borders), walls2d (moving walls, explosions still to come) and the quickstart (a tool
+   and a fixed base with their books, in its second stage):
    the finished thermo.csv agrees with the uninterrupted run within 1e-10 relative (floor
    1e-12), counts exactly, the rows before the checkpoint byte for byte, the final positions
    (by id) within 1e-7; on as many ranks (2), thermo.csv and trajectory byte for byte. A serial
@@ -162,15 +164,22 @@ class Runner:
         return r is not None and r.returncode == 0
 
 
-def resumes(t, name, writer_ranks, resume_ranks, every, at_step, out):
+QUICKSTART_SETS = ["--set", "stage.settle.steps=40", "--set", "stage.press.steps=160",
+                   "--set", "body.tool.velocity=[0,-2]", "--set", "output.thermo=10",
+                   "--set", 'output.trajectory=[{format="extxyz", every=100}]']
+
+
+def resumes(t, name, writer_ranks, resume_ranks, every, at_step, out, scenario=None, sets=()):
     """Runs `name` on writer_ranks with checkpoints, then from its checkpoint of at_step on each
     of resume_ranks; compares with the same run without checkpoints."""
-    scenario = os.path.join(t.args.data, name + ".toml")
+    scenario = scenario or os.path.join(t.args.data, name + ".toml")
+    sets = list(sets)
     ref = os.path.join(out, f"{name}-np{writer_ranks}")
     with_cp = ref + "-checkpointed"
-    if not t.ok(t.macromd(writer_ranks, "run", scenario, "--out", ref), f"{name} reference"):
+    if not t.ok(t.macromd(writer_ranks, "run", scenario, "--out", ref, *sets),
+                f"{name} reference"):
         return
-    sets = ["--set", f"output.checkpoint.every={every}", "--set", "output.checkpoint.keep=10"]
+    sets += ["--set", f"output.checkpoint.every={every}", "--set", "output.checkpoint.keep=10"]
     if not t.ok(t.macromd(writer_ranks, "run", scenario, "--out", with_cp, *sets),
                 f"{name} checkpointed"):
         return
@@ -416,6 +425,7 @@ def main():
     ap.add_argument("--binary", required=True)
     ap.add_argument("--mpirun", required=True)
     ap.add_argument("--data", required=True)
+    ap.add_argument("--examples", required=True)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     shutil.rmtree(args.out, ignore_errors=True)
@@ -424,6 +434,9 @@ def main():
     resumes(t, "lj2d", 2, [1, 2, 4], 40, 40, args.out)
     resumes(t, "sheet2d", 2, [1, 4], 50, 50, args.out)
     resumes(t, "lj2d", 1, [2], 40, 40, args.out)
+    resumes(t, "walls2d", 2, [1, 4], 60, 60, args.out)  # moving walls' books, explosions to come
+    resumes(t, "quickstart", 2, [1, 4], 100, 100, args.out,  # a tool's and a fixed base's books
+            os.path.join(t.args.examples, "quickstart.toml"), QUICKSTART_SETS)
     other_scenario_test(t, args.out)
     signal_test(t, args.out)
     damage_test(t, args.out)
