@@ -41,7 +41,11 @@ Checkpointing<D>::Checkpointing(const CheckpointSettings& settings, const std::s
 template <int D>
 bool Checkpointing<D>::due(std::int64_t step) const {
   if (!comm_) return due_here(step);
-  // Wall time differs between ranks: rank 0's decides.
+  if (settings_.every > 0 && step % settings_.every == 0) return true;  // the same on every rank
+  // Wall time differs between ranks: rank 0's decides, looked at every kTimeCheckSteps steps
+  // only, so that a run does not pay for a message every step.
+  constexpr std::int64_t kTimeCheckSteps = 64;
+  if (settings_.minutes <= 0 || step % kTimeCheckSteps != 0) return false;
   std::int64_t due = comm_->root() && due_here(step) ? 1 : 0;
   comm_->max_in_place({&due, 1});
   return due != 0;
