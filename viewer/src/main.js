@@ -9,7 +9,7 @@ import { drawColorbar, fmt } from './colors.js';
 import './app.css';
 
 const $ = id => document.getElementById(id);
-const state = window.__macromd = { frameIndex: -1, frames: [], ready: false, errors: [] };
+const state = window.__macromd = { frameIndex: -1, frames: [], ready: false, errors: [], renders: 0, moving: false };
 
 function showError(message) {
   const banner = $('error-banner');
@@ -22,13 +22,38 @@ function showError(message) {
 const params = new URLSearchParams(location.search);
 const view = new ParticleView($('gl-canvas'), $('overlay'), { forceCanvas: params.get('renderer') === 'canvas' });
 state.view = view;
+if (params.get('lod')) view.lod.budget = Math.max(1, Number(params.get('lod')));  // a fixed subset size
 state.renderer = view.renderer;
 $('renderer-note').textContent = view.rendererNote || `renderer: ${view.renderer === 'webgl' ? 'WebGL point sprites' : 'Canvas 2D'}`;
 
 let meta = null, loading = false, playing = false, colorSpec = null;
 
 function frameTime() { return state.frame ? state.frame.time : 0; }
-function redraw() { view.render(frameTime()); }
+function redraw() { view.render(frameTime()); ++state.renders; state.lastDraw = view.lastDraw; }
+
+// Renders are coalesced into animation frames: a burst of mouse events costs one draw each frame.
+let renderQueued = false;
+function requestRender() {
+  if (renderQueued) return;
+  renderQueued = true;
+  requestAnimationFrame(() => { renderQueued = false; redraw(); });
+}
+// The view is moving (camera, scrubbing, playing): draw the level-of-detail subset now and the
+// whole set once nothing has moved for `restMs`.
+const restMs = 250;
+let restTimer = null;
+function moved({ now = false } = {}) {
+  view.moving = true;
+  state.moving = true;
+  if (now) redraw(); else requestRender();
+  clearTimeout(restTimer);
+  restTimer = setTimeout(() => {
+    if (playing) return moved();
+    view.moving = false;
+    state.moving = false;
+    requestRender();
+  }, restMs);
+}
 
 function colorOptions(frame) {
   const sel = $('color-by'), current = sel.value;
@@ -74,7 +99,7 @@ function showPick() {
     `${k} = ${Array.isArray(v) ? v.map(fmt).join(', ') : typeof v === 'number' ? fmt(v) : v}`).join('   ');
 }
 
-async function loadFrame(k) {
+async function loadFrame(k, { interactive = false } = {}) {
   if (k < 0 || k >= state.frames.length) return;
   loading = true;
   try {
@@ -89,7 +114,7 @@ async function loadFrame(k) {
     $('frame-slider').value = k;
     $('frame-label').textContent = `frame ${k + 1} / ${state.frames.length}, step ${frame.step}, t = ${fmt(frame.time)}`;
     if (view.picked !== null) showPick();
-    redraw();
+    if (interactive) moved({ now: true }); else redraw();
     showError(null);
   } catch (e) {
     showError(`frame ${k}: ${e.message}`);
@@ -132,16 +157,29 @@ async function openRun() {
 }
 
 // Controls.
-$('frame-slider').addEventListener('input', e => loadFrame(Number(e.target.value)));
+// Scrubbing: while the slider is dragged, the newest position wins and frames in between that
+// are still loading are skipped.
+let wanted = null;
+async function scrubTo(k) {
+  wanted = k;
+  if (loading) return;
+  while (wanted !== null) {
+    const next = wanted;
+    wanted = null;
+    await loadFrame(next, { interactive: true });
+  }
+}
+$('frame-slider').addEventListener('input', e => scrubTo(Number(e.target.value)));
 $('step-back').addEventListener('click', () => loadFrame(state.frameIndex - 1));
 $('step-fwd').addEventListener('click', () => loadFrame(state.frameIndex + 1));
 $('play').addEventListener('click', () => {
   playing = !playing;
+  state.playing = playing;
   $('play').textContent = playing ? 'Pause' : 'Play';
   const tick = async () => {
     if (!playing) return;
     const next = state.frameIndex + 1 < state.frames.length ? state.frameIndex + 1 : 0;
-    await loadFrame(next);
+    await loadFrame(next, { interactive: true });
     setTimeout(tick, 30);
   };
   tick();
@@ -156,7 +194,7 @@ for (const id of ['slab-on', 'slab-axis', 'slab-center', 'slab-width'])
   $(id).addEventListener('input', () => {
     view.slab = { on: $('slab-on').checked, axis: Number($('slab-axis').value),
       center: Number($('slab-center').value), width: Number($('slab-width').value) };
-    redraw();
+    moved();
   });
 $('reset-view').addEventListener('click', () => { view.resetView(); redraw(); });
 $('screenshot').addEventListener('click', () => {
@@ -177,7 +215,7 @@ window.addEventListener('mousemove', e => {
   if (!drag.moved) return;
   if (view.dimension === 3 && drag.button === 0 && !drag.shift) view.rotate(dx, dy); else view.pan(dx, dy);
   drag.x = e.clientX; drag.y = e.clientY;
-  redraw();
+  moved();
 });
 window.addEventListener('mouseup', e => {
   if (drag && !drag.moved) {
@@ -192,10 +230,10 @@ canvas.addEventListener('wheel', e => {
   e.preventDefault();
   const r = canvas.getBoundingClientRect();
   view.zoom(Math.exp(-e.deltaY * 0.0015), e.clientX - r.left, e.clientY - r.top);
-  redraw();
+  moved();
 }, { passive: false });
 canvas.addEventListener('contextmenu', e => e.preventDefault());
-window.addEventListener('resize', redraw);
+window.addEventListener('resize', requestRender);
 
 // Tabs.
 const fields = new FieldView({
@@ -237,21 +275,6 @@ async function poll() {
   } catch (e) { showError(e.message); }
   setTimeout(poll, 1500);
 }
-
-// Frame rate of the current view while the camera turns (docs/performance.md).
-state.benchmark = (ms = 3000) => new Promise(resolve => {
-  let frames = 0;
-  const start = performance.now();
-  const step = () => {
-    view.camera.yaw += 0.01;
-    redraw();
-    if (view.regl) view.regl._gl.finish();
-    ++frames;
-    const t = performance.now() - start;
-    if (t < ms) requestAnimationFrame(step); else resolve({ fps: frames / (t / 1000), frames, renderer: view.renderer, n: state.frame ? state.frame.n : 0 });
-  };
-  requestAnimationFrame(step);
-});
 
 (async () => {
   try {

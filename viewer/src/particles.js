@@ -1,6 +1,12 @@
 // The particle view: point sprites through WebGL (regl), or Canvas 2D where WebGL is not to be
 // had. An orthographic camera: pan and zoom in 2D, and rotation in 3D; a slab along one axis;
 // the box, analytic walls and tool outlines drawn on an overlay; CPU picking.
+//
+// Level of detail: while the camera moves, a frame is scrubbed or the run plays (`moving`), only
+// a fixed random subset of the particles is drawn, sized so that one draw takes about
+// `targetMs`; the whole set is drawn when the view rests. The subset's size comes from the
+// measured time of the last full draw, so a GPU that draws everything fast enough never
+// subsets. Positions and colours are uploaded once per frame and colouring, never per camera move.
 import createREGL from 'regl';
 import { palette, viridisTable, finiteRange } from './colors.js';
 
@@ -42,15 +48,22 @@ export class ParticleView {
     this.camera = { center: [0, 0, 0], scale: 1, yaw: 0, pitch: 0 };
     this.slab = { on: false, axis: 2, center: 0.5, width: 0.2 };
     this.picked = null;
+    // Level of detail (see the top): `budget` fixes the subset's size (tests, `?lod=N`), else it
+    // follows from `fullMs`, the last full draw's time.
+    this.moving = false;
+    this.lod = { targetMs: 50, minCount: 20000, budget: null, fullMs: null, subset: null, subsetN: 0 };
+    this.lastDraw = null;
     this.renderer = 'canvas2d';
     this.rendererNote = '';
     if (!forceCanvas) {
       try {
-        this.regl = createREGL({ canvas, attributes: { preserveDrawingBuffer: true, antialias: false } });
+        this.regl = createREGL({ canvas, attributes: { preserveDrawingBuffer: true, antialias: false },
+          optionalExtensions: ['OES_element_index_uint'] });
         this.renderer = 'webgl';
         this.positionBuffer = this.regl.buffer({ usage: 'dynamic', type: 'float', length: 12 });
         this.colorBuffer = this.regl.buffer({ usage: 'dynamic', type: 'uint8', length: 3 });
-        this.draw = this.regl({
+        this.subsetElements = this.regl.elements({ primitive: 'points', type: 'uint32', length: 4, usage: 'static' });
+        const drawSpec = {
           vert, frag,
           attributes: {
             position: { buffer: this.positionBuffer, size: 3 },
@@ -64,7 +77,10 @@ export class ParticleView {
           count: this.regl.prop('count'),
           primitive: 'points',
           depth: { enable: this.regl.prop('depth') },
-        });
+        };
+        this.draw = this.regl(drawSpec);
+        if (this.regl.hasExtension('OES_element_index_uint'))
+          this.drawSubset = this.regl({ ...drawSpec, elements: this.subsetElements });
         const range = this.regl._gl.getParameter(this.regl._gl.ALIASED_POINT_SIZE_RANGE);
         this.maxPointSize = range ? range[1] : 64;
       } catch (e) {
@@ -154,8 +170,45 @@ export class ParticleView {
   slabActive() { return this.dimension === 3 && this.slab.on; }
 
   setFrame(frame) {
+    if (!this.frame || this.frame.n !== frame.n) this.measureNext = true;
     this.frame = frame;
+    this.toolBoxes = null;
     if (this.regl) this.positionBuffer({ data: frame.data.position, usage: 'dynamic' });
+  }
+
+  // How many particles a moving view draws: all, unless a full draw is too slow.
+  lodCount() {
+    const n = this.frame.n, lod = this.lod;
+    if (lod.budget !== null) return Math.min(n, lod.budget);
+    if (!lod.fullMs || lod.fullMs <= lod.targetMs) return n;
+    return Math.min(n, Math.max(lod.minCount, Math.round(n * lod.targetMs / lod.fullMs)));
+  }
+
+  // A fixed random subset of `count` of the n particles, in index order (selection sampling,
+  // Knuth's algorithm S, with a seeded generator: the same subset every time).
+  subset(count) {
+    const n = this.frame.n, lod = this.lod;
+    // The subset is kept while its size is within 25 % of the wanted one, so that the timing's
+    // jitter does not make a new one on every rest.
+    if (lod.subset && lod.subsetN === n && Math.abs(lod.subset.length - count) <= 0.25 * count) return lod.subset;
+    const out = new Uint32Array(count);
+    let seed = 12345, chosen = 0;
+    for (let i = 0; i < n && chosen < count; ++i) {
+      seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
+      if ((seed / 4294967296) * (n - i) < count - chosen) out[chosen++] = i;
+    }
+    lod.subset = out;
+    lod.subsetN = n;
+    if (this.regl) this.subsetElements({ data: out, type: 'uint32', primitive: 'points', usage: 'static' });
+    return out;
+  }
+
+  // The particles this draw shows: null for all of them, else the subset's indices.
+  drawnSubset() {
+    if (!this.moving) return null;
+    const count = this.lodCount();
+    if (count >= this.frame.n || (this.regl && !this.drawSubset)) return null;
+    return this.subset(count);
   }
 
   // Colours by `by`: "species", "body" or "column:<name>"; range null for automatic.
@@ -209,14 +262,34 @@ export class ParticleView {
 
   renderGL() {
     const regl = this.regl;
+    const subset = this.drawnSubset();
+    // A full draw is timed when its time decides the level of detail: while it is unknown or
+    // above the target (a fast GPU pays this once per particle count). Reading one pixel back
+    // waits until the GPU has drawn; gl.finish() does not in Chromium.
+    const timed = !subset && (this.lod.fullMs === null || this.lod.fullMs > this.lod.targetMs || this.measureNext);
+    if (timed) this.waitForGpu();
+    const t0 = performance.now();
     regl.poll();
     regl.clear({ color: [...background, 1], depth: 1 });
     const axis = [0, 0, 0];
     axis[this.slab.axis] = 1;
-    this.draw({
-      mvp: this.mvp(), pointSize: this.pointSize(), count: this.frame.n, depth: this.dimension === 3,
-      slabAxis: axis, slab: this.slabBounds(), useSlab: this.slabActive() ? 1 : 0,
-    });
+    const props = {
+      mvp: this.mvp(), pointSize: this.pointSize(), count: subset ? subset.length : this.frame.n,
+      depth: this.dimension === 3, slabAxis: axis, slab: this.slabBounds(), useSlab: this.slabActive() ? 1 : 0,
+    };
+    if (subset) this.drawSubset(props); else this.draw(props);
+    if (timed) {
+      this.waitForGpu();
+      this.lod.fullMs = performance.now() - t0;
+      this.measureNext = false;
+    }
+    this.lastDraw = { count: props.count, full: !subset, ms: timed ? this.lod.fullMs : null };
+  }
+
+  // Blocks until the GPU has finished what it was given (a one-pixel read back).
+  waitForGpu() {
+    const gl = this.regl._gl;
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.onePixel || (this.onePixel = new Uint8Array(4)));
   }
 
   render2D() {
@@ -228,13 +301,16 @@ export class ParticleView {
     const f = this.frame, pos = f.data.position, rgb = this.colors, project = this.projector();
     const r = Math.max(0, Math.floor(this.pointSize() / 2));
     const useSlab = this.slabActive(), [s0, s1] = this.slabBounds(), a = this.slab.axis;
-    let order = null;
+    const t0 = performance.now();
+    const subset = this.drawnSubset();
+    const count = subset ? subset.length : f.n;
+    let order = subset;
     if (this.dimension === 3) {  // painter's order, far first
       const depth = new Float32Array(f.n);
-      for (let i = 0; i < f.n; ++i) depth[i] = project(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])[2];
-      order = new Uint32Array(f.n).map((_, i) => i).sort((i, j) => depth[i] - depth[j]);
+      for (let k = 0; k < count; ++k) { const i = subset ? subset[k] : k; depth[i] = project(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])[2]; }
+      order = (subset ? Uint32Array.from(subset) : new Uint32Array(f.n).map((_, i) => i)).sort((i, j) => depth[i] - depth[j]);
     }
-    for (let k = 0; k < f.n; ++k) {
+    for (let k = 0; k < count; ++k) {
       const i = order ? order[k] : k;
       if (useSlab) { const s = pos[3 * i + a]; if (s < s0 || s > s1) continue; }
       const [x, y] = project(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
@@ -251,6 +327,8 @@ export class ParticleView {
       }
     }
     ctx.putImageData(image, 0, 0);
+    if (!subset) this.lod.fullMs = performance.now() - t0;
+    this.lastDraw = { count, full: !subset, ms: subset ? null : this.lod.fullMs };
   }
 
   // Box edges, analytic walls at `time` (position + velocity over their active interval), tool
@@ -292,17 +370,7 @@ export class ParticleView {
       ctx.fillText(`${w.name} (${w.kind})`, p[0] + 4, p[1] - 4);
     }
     if (this.frame && this.frame.data.body) {
-      const bodies = this.scene.bodies;
-      const pos = this.frame.data.position, body = this.frame.data.body;
-      const boxes = new Map();
-      for (let i = 0; i < this.frame.n; ++i) {
-        const b = body[i];
-        if (bodies[b] && bodies[b].role === 'tool') {
-          let bb = boxes.get(b);
-          if (!bb) { bb = { l: [Infinity, Infinity, Infinity], h: [-Infinity, -Infinity, -Infinity] }; boxes.set(b, bb); }
-          for (let d = 0; d < 3; ++d) { bb.l[d] = Math.min(bb.l[d], pos[3 * i + d]); bb.h[d] = Math.max(bb.h[d], pos[3 * i + d]); }
-        }
-      }
+      const bodies = this.scene.bodies, boxes = this.toolBounds();
       ctx.lineWidth = 2 * this.dpr;
       ctx.strokeStyle = '#9be';
       ctx.fillStyle = '#9be';
@@ -320,6 +388,24 @@ export class ParticleView {
       ctx.strokeStyle = '#fff'; ctx.lineWidth = 2 * this.dpr;
       ctx.beginPath(); ctx.arc(x, y, Math.max(6 * this.dpr, this.pointSize() / 2 + 3), 0, 2 * Math.PI); ctx.stroke();
     }
+  }
+
+  // The bounding box of each tool body in the current frame (computed once per frame).
+  toolBounds() {
+    if (this.toolBoxes) return this.toolBoxes;
+    const bodies = this.scene.bodies, boxes = new Map();
+    const pos = this.frame.data.position, body = this.frame.data.body;
+    if (bodies.some(b => b.role === 'tool'))
+      for (let i = 0; i < this.frame.n; ++i) {
+        const b = body[i];
+        if (bodies[b] && bodies[b].role === 'tool') {
+          let bb = boxes.get(b);
+          if (!bb) { bb = { l: [Infinity, Infinity, Infinity], h: [-Infinity, -Infinity, -Infinity] }; boxes.set(b, bb); }
+          for (let d = 0; d < 3; ++d) { bb.l[d] = Math.min(bb.l[d], pos[3 * i + d]); bb.h[d] = Math.max(bb.h[d], pos[3 * i + d]); }
+        }
+      }
+    this.toolBoxes = boxes;
+    return boxes;
   }
 
   // The particle under canvas pixel (x, y) in CSS pixels: the nearest on screen within its
