@@ -29,7 +29,7 @@ function measure({ ms, mode }) {
       else if (phase < 20) view.zoom(1 / 1.03, cx, cy);
       else if (view.dimension === 3) view.rotate(phase < 30 ? 4 : -4, 1);
       else view.pan(phase < 30 ? 4 : -4, 2);
-      view.render(window.__macromd.frame.time);
+      view.render();
       if (gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       ++frames;
       drawn += view.lastDraw ? view.lastDraw.count : window.__macromd.frame.n;

@@ -253,6 +253,88 @@ TEST_F(ViewServerTest, FramesAreTheTrajectorysFramesAsTypedArrays) {
   }
 }
 
+// The wall is drawn where the engine had it: each frame's wall position is thermo.csv's
+// wall.lid.position at the same step (the lid moves only in the stage that moves tools).
+TEST_F(ViewServerTest, EachFramesWallPositionIsTheEnginesFromThermo) {
+  auto server = serve(run());
+  const json index = json::parse(get(server->port(), "/api/frames").body);
+  const json t = json::parse(get(server->port(), "/api/thermo").body);
+  const auto column = [&](const std::string& name) {
+    const auto& cols = t["columns"];
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  const std::size_t step_col = column("step"), wall_col = column("wall.lid.position");
+  ASSERT_LT(wall_col, t["columns"].size());
+  int compared = 0;
+  for (const json& frame : index["frames"]) {
+    ASSERT_EQ(frame["walls"].size(), 1u);
+    const json& steps = t["values"][step_col];
+    for (std::size_t r = 0; r < steps.size(); ++r)
+      if (steps[r].get<double>() == frame["step"].get<double>()) {
+        EXPECT_NEAR(frame["walls"][0].get<double>(), t["values"][wall_col][r].get<double>(), 1e-9)
+            << "step " << frame["step"];
+        ++compared;
+      }
+  }
+  EXPECT_EQ(compared, 4);  // steps 0, 100, 200, 300 are in both
+  EXPECT_EQ(index["frames"][0]["walls"][0], 27.0);
+  EXPECT_NEAR(index["frames"][6]["walls"][0].get<double>(), 26.5,
+              1e-9);  // 200 steps x 0.005 x -0.5
+}
+
+// While the run writes them, new thermo rows (thermo.csv.part) and new field windows are served
+// as they appear.
+TEST_F(ViewServerTest, FollowsThermoRowsAndFieldWindowsAsTheyAppear) {
+  TempDir dir;
+  const fs::path copy = dir.path() / "run";
+  fs::copy(run(), copy, fs::copy_options::recursive);
+  const std::string csv = read_text(copy / "thermo.csv");
+  fs::remove(copy / "thermo.csv");
+  std::vector<std::size_t> ends;  // the end of the header and of each row
+  for (std::size_t at = csv.find('\n'); at != std::string::npos; at = csv.find('\n', at + 1))
+    ends.push_back(at + 1);
+  ASSERT_EQ(ends.size(), 17u);
+  const fs::path maps = copy / "fields" / "maps";
+  std::vector<fs::path> windows;  // the CSV windows; the run writes other formats beside them
+  for (const auto& e : fs::directory_iterator(maps))
+    if (e.path().extension() == ".csv") windows.push_back(e.path());
+  std::sort(windows.begin(), windows.end());
+  ASSERT_EQ(windows.size(), 6u);
+  const fs::path held = dir.path() / "held";
+  fs::create_directories(held);
+  for (std::size_t k = 2; k < windows.size(); ++k)
+    fs::rename(windows[k], held / windows[k].filename());
+
+  auto server = serve(copy);
+  const int port = server->port();
+  for (const std::size_t rows : {std::size_t{3}, std::size_t{9}, std::size_t{16}}) {
+    std::ofstream(copy / "thermo.csv.part", std::ios::binary | std::ios::trunc)
+        << csv.substr(0, ends[rows]) << "320,1.6,45";  // and a row still being written
+    const json t = json::parse(get(port, "/api/thermo").body);
+    EXPECT_EQ(t["values"][0].size(), rows) << t.dump().substr(0, 300);
+    EXPECT_FALSE(t.contains("error")) << t["error"];  // a row being written is not an error
+  }
+  EXPECT_EQ(json::parse(get(port, "/api/fields").body)["outputs"]["maps"].size(), 2u);
+  for (std::size_t k = 2; k < windows.size(); ++k) {
+    fs::rename(held / windows[k].filename(), windows[k]);
+    const json f = json::parse(get(port, "/api/fields").body);
+    ASSERT_EQ(f["outputs"]["maps"].size(), k + 1);
+    const std::int64_t newest = f["outputs"]["maps"][k]["step"];
+    EXPECT_EQ(get(port, fmt::format("/api/field/maps/{}", newest)).status, 200);
+  }
+}
+
+// A browser offers brotli; the JSON answers go uncompressed all the same (cpp-httplib's brotli
+// at its slowest quality would cost the server seconds for a long run's thermo, view_server.cpp).
+TEST_F(ViewServerTest, JsonIsNotCompressedWhenABrowserOffersBrotli) {
+  auto server = serve(run());
+  const Reply r = raw_request(server->port(),
+                              "GET /api/thermo HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                              "Accept-Encoding: gzip, deflate, br\r\nConnection: close\r\n\r\n");
+  ASSERT_EQ(r.status, 200);
+  EXPECT_NO_THROW((void)json::parse(r.body));
+}
+
 TEST_F(ViewServerTest, ThermoHasEveryColumnAndTheStageBoundaries) {
   auto server = serve(run());
   const json t = json::parse(get(server->port(), "/api/thermo").body);

@@ -28,8 +28,7 @@ $('renderer-note').textContent = view.rendererNote || `renderer: ${view.renderer
 
 let meta = null, loading = false, playing = false, colorSpec = null;
 
-function frameTime() { return state.frame ? state.frame.time : 0; }
-function redraw() { view.render(frameTime()); ++state.renders; state.lastDraw = view.lastDraw; }
+function redraw() { view.render(); ++state.renders; state.lastDraw = view.lastDraw; }
 
 // Renders are coalesced into animation frames: a burst of mouse events costs one draw each frame.
 let renderQueued = false;
@@ -104,6 +103,7 @@ async function loadFrame(k, { interactive = false } = {}) {
   loading = true;
   try {
     const frame = await getPacket(`/api/frame/${k}`);
+    frame.walls = state.frames[k] && state.frames[k].walls;
     state.frame = frame;
     state.frameIndex = k;
     view.setFrame(frame);

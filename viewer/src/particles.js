@@ -247,7 +247,7 @@ export class ParticleView {
     return Math.max(1, Math.min(this.maxPointSize || 64, sigma * this.camera.scale));
   }
 
-  render(time) {
+  render() {
     this.resize();
     if (this.frame && this.colors) {
       if (this.regl) this.renderGL(); else this.render2D();
@@ -257,7 +257,7 @@ export class ParticleView {
       this.ctx.fillStyle = `rgb(${background.map(x => x * 255).join(',')})`;
       this.ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
     }
-    this.drawOverlay(time);
+    this.drawOverlay();
   }
 
   renderGL() {
@@ -331,9 +331,9 @@ export class ParticleView {
     this.lastDraw = { count, full: !subset, ms: subset ? null : this.lod.fullMs };
   }
 
-  // Box edges, analytic walls at `time` (position + velocity over their active interval), tool
-  // outlines and the picked particle.
-  drawOverlay(time) {
+  // Box edges, analytic walls where they stand at the frame, tool outlines and the picked
+  // particle.
+  drawOverlay() {
     const ctx = this.overlay.getContext('2d');
     ctx.clearRect(0, 0, this.overlay.width, this.overlay.height);
     if (!this.scene) return;
@@ -360,15 +360,16 @@ export class ParticleView {
     ctx.strokeStyle = '#f5a623';
     ctx.fillStyle = '#f5a623';
     ctx.font = `${12 * this.dpr}px sans-serif`;
-    for (const w of this.scene.walls || []) {
-      const t1 = w.stop === null ? time : Math.min(time, w.stop);
-      const pos = w.position + w.velocity * Math.max(0, t1 - w.start);
+    (this.scene.walls || []).forEach((w, k) => {
+      // Where the server says the wall stands at this frame (app/wall_position: it moves only
+      // in stages that move tools), else where it starts.
+      const pos = this.frame && this.frame.walls ? this.frame.walls[k] : w.position;
       const l = [...lo], h = [...hi];
       l[w.axis] = pos; h[w.axis] = pos;
       if (D === 2) segment(l, h); else boxEdges(l, h);
       const p = project(...l);
       ctx.fillText(`${w.name} (${w.kind})`, p[0] + 4, p[1] - 4);
-    }
+    });
     if (this.frame && this.frame.data.body) {
       const bodies = this.scene.bodies, boxes = this.toolBounds();
       ctx.lineWidth = 2 * this.dpr;

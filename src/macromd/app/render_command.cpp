@@ -14,6 +14,7 @@
 #include <map>
 
 #include "macromd/app/commands.hpp"
+#include "macromd/app/wall_position.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/extxyz.hpp"
 #include "macromd/io/lammps_dump_reader.hpp"
@@ -38,30 +39,12 @@ struct Trajectory {
   std::string format;  // extxyz, lammps-dump or vtu (path: the .pvd)
 };
 
-// The trajectory the run wrote: its first [[output.trajectory]] in a format read back here
-// (extended XYZ, a LAMMPS dump, or VTU frames listed by a .pvd).
-// Where the scenario's [[wall]]s stood after `step` steps, for drawing them over a frame. A wall
-// moves by velocity x timestep in each step that starts inside [start, stop) of a stage that
-// moves tools (integrate/wall_motion.cpp), which is counted here stage by stage.
+// Where the scenario's [[wall]]s stood after `step` steps, for drawing them over a frame
+// (app/wall_position).
 Overlays walls_after(const Scenario& scenario, std::int64_t step) {
-  const double dt = scenario.simulation.timestep;
-  const auto first_step_at = [dt](double t) {  // the first k with k dt >= t
-    return static_cast<std::int64_t>(std::ceil(t / dt - 1e-9));
-  };
   Overlays overlays;
   for (const WallSection& w : scenario.walls) {
-    double position = w.position;
-    std::int64_t stage_start = 0;
-    for (const StageSection& stage : scenario.stages) {
-      if (stage_start >= step) break;
-      const std::int64_t stage_end = std::min(stage_start + stage.steps, step);
-      if (stage.tools_move) {
-        const std::int64_t from = std::max(stage_start, first_step_at(w.start));
-        const std::int64_t to = w.stop ? std::min(stage_end, first_step_at(*w.stop)) : stage_end;
-        if (to > from) position += w.velocity * dt * static_cast<double>(to - from);
-      }
-      stage_start += stage.steps;
-    }
+    const double position = wall_position_after(scenario, w, step);
     const WallSide side = w.side == "lo"   ? WallSide::kLo
                           : w.side == "hi" ? WallSide::kHi
                                            : WallSide::kBoth;
@@ -70,6 +53,8 @@ Overlays walls_after(const Scenario& scenario, std::int64_t step) {
   return overlays;
 }
 
+// The trajectory the run wrote: its first [[output.trajectory]] in a format read back here
+// (extended XYZ, a LAMMPS dump, or VTU frames listed by a .pvd).
 Trajectory trajectory_of(const Scenario& scenario, const std::string& run_dir) {
   std::vector<std::string> others;
   for (const OutputSpec& spec : scenario.output.trajectories) {

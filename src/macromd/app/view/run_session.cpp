@@ -13,6 +13,7 @@
 
 #include "macromd/app/run_directory.hpp"
 #include "macromd/app/view/binary_packet.hpp"
+#include "macromd/app/wall_position.hpp"
 #include "macromd/core/error.hpp"
 #include "macromd/io/field_csv_reader.hpp"
 #include "macromd/scenario/parse.hpp"
@@ -134,8 +135,12 @@ json RunSession::frame_index() {
   } catch (const std::exception& e) {
     j["error"] = e.what();
   }
-  for (const FrameEntry& f : trajectory_->frames())
-    j["frames"].push_back({{"step", f.step}, {"time", f.time}});
+  for (const FrameEntry& f : trajectory_->frames()) {
+    json walls = json::array();  // where each [[wall]] stands at this frame
+    for (const WallSection& w : scenario_.walls)
+      walls.push_back(wall_position_after(scenario_, w, f.step));
+    j["frames"].push_back({{"step", f.step}, {"time", f.time}, {"walls", std::move(walls)}});
+  }
   j["format"] = trajectory_->format();
   j["file"] = trajectory_->file();
   return j;
@@ -185,9 +190,10 @@ json RunSession::thermo() {
       values.resize(cells.size());
       continue;
     }
-    // A row still being written (no line break yet) or malformed ends the table here.
+    // A row still being written (the .part's last, no line break yet) or a malformed one ends
+    // the table here; only the second is an error.
     if (cells.size() != values.size() || in.eof()) {
-      if (cells.size() != values.size())
+      if (cells.size() != values.size() && (!in.eof() || path.extension() != ".part"))
         j["error"] = fmt::format("{}:{}: {} values, the header has {}", path.filename().string(),
                                  line_no, cells.size(), values.size());
       break;

@@ -36,19 +36,30 @@ std::string random_token() {
   return hex;
 }
 
+// cpp-httplib compresses an answer whose type is text/*, exactly "application/json" or exactly
+// "application/javascript" when the browser accepts it, with brotli at its slowest quality when
+// offered (browsers do): 1.5 s for the page's 600 kB script, seconds for the JSON of a long
+// thermo.csv, all of it CPU time the server takes from a run it follows. On loopback that buys
+// nothing, so the script and JSON go with types it leaves alone (the charset parameter).
+constexpr char kJson[] = "application/json; charset=utf-8";
+
 std::string content_type(const fs::path& file) {
   static const std::map<std::string, std::string> kTypes = {
-      {".html", "text/html; charset=utf-8"},  {".js", "text/javascript; charset=utf-8"},
-      {".css", "text/css; charset=utf-8"},    {".png", "image/png"},
-      {".json", "application/json"},          {".csv", "text/csv; charset=utf-8"},
-      {".toml", "text/plain; charset=utf-8"}, {".svg", "image/svg+xml"}};
+      {".html", "text/html; charset=utf-8"},
+      {".js", "application/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".png", "image/png"},
+      {".json", kJson},
+      {".csv", "text/csv; charset=utf-8"},
+      {".toml", "text/plain; charset=utf-8"},
+      {".svg", "image/svg+xml"}};
   const auto it = kTypes.find(file.extension().string());
   return it == kTypes.end() ? "application/octet-stream" : it->second;
 }
 
 void send_json(httplib::Response& res, const json& j, int status = 200) {
   res.status = status;
-  res.set_content(j.dump(), "application/json");
+  res.set_content(j.dump(), kJson);
 }
 
 void send_error(httplib::Response& res, int status, const std::string& message) {
@@ -291,7 +302,7 @@ void ViewServer::routes() {
     if (ScenarioEditor* e = need_editor(res)) {
       bool is_json = false;
       std::string out = e->preview(req.body, is_json);
-      res.set_content(out, is_json ? "application/json" : "application/octet-stream");
+      res.set_content(out, is_json ? kJson : "application/octet-stream");
     }
   });
   s.Post("/api/save", [need_editor](const httplib::Request& req, httplib::Response& res) {
