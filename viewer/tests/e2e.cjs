@@ -369,6 +369,14 @@ async function main() {
   const withoutArrows = await white();
   check('velocity arrows drawn on the field map', withArrows > 200 && withoutArrows === 0, `${withArrows} white pixels with, ${withoutArrows} without`);
   await page.check('#field-arrows');
+  // Another window: the first one (the slab still at rest) is loaded and drawn differently.
+  const mapPixels = () => page.evaluate(() => document.getElementById('field-canvas').toDataURL());
+  const lastMap = await mapPixels();
+  const firstWindow = await page.$eval('#field-window', el => el.options[0].value);
+  await page.selectOption('#field-window', firstWindow);
+  await page.waitForFunction(s => window.__macromd.fields.window && String(window.__macromd.fields.window.step) === s, firstWindow, { timeout: 5000 }).catch(() => {});
+  check('another field window is loaded and drawn', (await page.evaluate(() => String(window.__macromd.fields.window.step))) === firstWindow &&
+    (await mapPixels()) !== lastMap);
 
   // Thermo: every row, two columns chosen, stages marked.
   await page.click('#tabs button[data-tab=thermo]');
@@ -540,6 +548,13 @@ async function main() {
   await page3.click('#preview-btn');
   await page3.waitForSelector('#preview-total');
   check('preview counts the particles', Number(await page3.textContent('#preview-total')) === file[0].n);
+  const previewDrawn = await page3.evaluate(() => {
+    const c = document.getElementById('preview-canvas'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let k = 0; k < d.length; k += 4) if (d[k + 3] > 0 && d[k] + d[k + 1] + d[k + 2] > 120) ++n;
+    return n / (d.length / 4);
+  });
+  check('preview draws the configuration', previewDrawn > 0.05, String(previewDrawn));
   await page3.screenshot({ path: path.join(out, '09-editor-preview.png') });
 
   // Run: saves, starts macromd run into runs/<name> beside the scenario, and switches to the
