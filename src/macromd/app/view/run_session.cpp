@@ -146,7 +146,7 @@ json RunSession::frame_index() {
   return j;
 }
 
-std::string RunSession::frame(std::size_t k) {
+std::shared_ptr<const std::string> RunSession::frame(std::size_t k) {
   std::lock_guard lock(mutex_);
   if (!trajectory_) throw std::out_of_range(no_trajectory_);
   if (k >= trajectory_->frames().size()) trajectory_->refresh();
@@ -158,10 +158,9 @@ std::string RunSession::frame(std::size_t k) {
       cache_.splice(cache_.begin(), cache_, it);
       return cache_.front().second;
     }
-  std::string packet = trajectory_->read(k).packet();
-  cache_.emplace_front(k, packet);
+  cache_.emplace_front(k, std::make_shared<const std::string>(trajectory_->read(k).packet()));
   if (cache_.size() > kCachedFrames) cache_.pop_back();
-  return packet;
+  return cache_.front().second;
 }
 
 json RunSession::thermo() {

@@ -22,10 +22,11 @@ class RunSession {
 
   [[nodiscard]] const std::filesystem::path& root() const noexcept { return root_; }
   [[nodiscard]] nlohmann::json metadata();
-  // {"frames": [{"step", "time"}], "format", "file", "live", "error"?}; looks for new frames.
+  // {"frames": [{"step", "time", "walls"}], "format", "file", "live", "error"?}; looks for new
+  // frames. "walls": where each [[wall]] stands at that step (app/wall_position).
   [[nodiscard]] nlohmann::json frame_index();
   // Frame k as a BinaryPacket; std::out_of_range when k is not listed.
-  [[nodiscard]] std::string frame(std::size_t k);
+  [[nodiscard]] std::shared_ptr<const std::string> frame(std::size_t k);
   // {"columns": [names], "values": [[column values]], "stages": [{"name", "step", "time"}]}.
   [[nodiscard]] nlohmann::json thermo();
   // {"outputs": {name: [{"step", "time"}]}} of the grid field outputs.
@@ -41,7 +42,9 @@ class RunSession {
   Scenario scenario_;
   std::unique_ptr<TrajectorySource> trajectory_;
   std::string no_trajectory_;
-  std::list<std::pair<std::size_t, std::string>> cache_;  // recent frame packets, newest first
+  // Recent frame packets, newest first; shared with the answers that are sending them, so that a
+  // 30 MB packet of a million particles is not copied on its way out.
+  std::list<std::pair<std::size_t, std::shared_ptr<const std::string>>> cache_;
 };
 
 }  // namespace macromd::view

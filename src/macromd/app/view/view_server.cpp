@@ -258,8 +258,15 @@ void ViewServer::routes() {
         [need_session](const httplib::Request& req, httplib::Response& res) {
           const long long k = parse_index(req.matches[1].str());
           if (k < 0) return send_error(res, 400, "a frame is a number from 0");
-          if (auto run = need_session(res))
-            res.set_content(run->frame(static_cast<std::size_t>(k)), "application/octet-stream");
+          if (auto run = need_session(res)) {
+            // Sent from the cached packet itself (set_content would copy it).
+            std::shared_ptr<const std::string> packet = run->frame(static_cast<std::size_t>(k));
+            res.set_content_provider(
+                packet->size(), "application/octet-stream",
+                [packet](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                  return sink.write(packet->data() + offset, length);
+                });
+          }
         });
   s.Get("/api/thermo", [need_session](const httplib::Request&, httplib::Response& res) {
     if (auto run = need_session(res)) send_json(res, run->thermo());
