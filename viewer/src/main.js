@@ -27,6 +27,7 @@ state.renderer = view.renderer;
 $('renderer-note').textContent = view.rendererNote || `renderer: ${view.renderer === 'webgl' ? 'WebGL point sprites' : 'Canvas 2D'}`;
 
 let meta = null, loading = false, playing = false, colorSpec = null;
+let wanted = null;  // the frame the slider asks for while another is loading
 
 function redraw() { view.render(); ++state.renders; state.lastDraw = view.lastDraw; }
 
@@ -121,6 +122,8 @@ async function loadFrame(k, { interactive = false } = {}) {
   } finally {
     loading = false;
     state.loadedFrame = state.frameIndex;
+    // A scrub that came while another load (a live poll's) was going on.
+    setTimeout(() => { if (wanted !== null && !loading) scrubTo(wanted); }, 0);
   }
 }
 
@@ -159,7 +162,6 @@ async function openRun() {
 // Controls.
 // Scrubbing: while the slider is dragged, the newest position wins and frames in between that
 // are still loading are skipped.
-let wanted = null;
 async function scrubTo(k) {
   wanted = k;
   if (loading) return;
