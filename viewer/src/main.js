@@ -101,7 +101,7 @@ function showPick() {
 
 async function loadFrame(k, { interactive = false } = {}) {
   if (k < 0 || k >= state.frames.length) return;
-  loading = true;
+  loading = state.loading = true;
   try {
     const frame = await getPacket(`/api/frame/${k}`);
     frame.walls = state.frames[k] && state.frames[k].walls;
@@ -120,7 +120,7 @@ async function loadFrame(k, { interactive = false } = {}) {
   } catch (e) {
     showError(`frame ${k}: ${e.message}`);
   } finally {
-    loading = false;
+    loading = state.loading = false;
     state.loadedFrame = state.frameIndex;
     // A scrub that came while another load (a live poll's) was going on.
     setTimeout(() => { if (wanted !== null && !loading) scrubTo(wanted); }, 0);

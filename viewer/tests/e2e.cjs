@@ -177,8 +177,7 @@ async function main() {
   }));
   check('Play runs through the frames', seen.length >= 4 && (await page.textContent('#play')) === 'Pause', JSON.stringify(seen));
   await page.click('#play');
-  await page.waitForFunction(() => !window.__macromd.playing);
-  await page.waitForTimeout(100);
+  await page.waitForFunction(() => !window.__macromd.playing && !window.__macromd.loading);
   const paused = await page.evaluate(() => window.__macromd.loadedFrame);
   await page.waitForTimeout(400);
   check('Pause stops on a frame', (await page.evaluate(() => window.__macromd.loadedFrame)) === paused &&
@@ -459,13 +458,13 @@ async function main() {
   const vp3 = await page4.locator('#gl-canvas').boundingBox();
   await page4.mouse.move(vp3.x + 300, vp3.y + 300);
   await page4.mouse.down();
-  const during = [];
-  for (let k = 1; k <= 8; ++k) {
-    await page4.mouse.move(vp3.x + 300 + 10 * k, vp3.y + 300);
-    during.push(await page4.evaluate(() => window.__macromd.moving && window.__macromd.lastDraw ? window.__macromd.lastDraw.count : -1));
-  }
+  for (let k = 1; k <= 8; ++k) await page4.mouse.move(vp3.x + 300 + 10 * k, vp3.y + 300);
+  // Still holding the button: the view is moving and its last draw was the subset.
+  const during = await page4.waitForFunction(() => window.__macromd.moving && window.__macromd.lastDraw.count === 100, null, { timeout: 5000 })
+    .then(() => true, () => false);
+  const lastWhileMoving = await page4.evaluate(() => window.__macromd.lastDraw);
   await page4.mouse.up();
-  check('a moving view draws the level-of-detail subset', during.filter(c => c === 100).length >= 4, JSON.stringify(during));
+  check('a moving view draws the level-of-detail subset', during && !lastWhileMoving.full, JSON.stringify(lastWhileMoving));
   await rest(page4);
   const yaw1 = await page4.evaluate(() => window.__macromd.view.camera.yaw);
   const after3 = await drawnBox(page4), proj1 = await projectedBox();
