@@ -70,7 +70,25 @@ function measure({ ms, mode }) {
   await page.$eval('#frame-slider', el => { el.value = 1; el.dispatchEvent(new Event('input')); });
   await page.waitForFunction(() => window.__macromd.loadedFrame === 1, null, { timeout: 300000 });
   const scrub = (Date.now() - t1) / 1000;
+  // Playing, on a run of at least 5 frames (more than the server caches): seconds per frame
+  // over the frames after the first two.
+  let play = null;
+  if (await page.evaluate(() => window.__macromd.frames.length) >= 5) {
+    await page.$eval('#frame-slider', el => { el.value = 0; el.dispatchEvent(new Event('input')); });
+    await page.waitForFunction(() => window.__macromd.loadedFrame === 0 && !window.__macromd.loading, null, { timeout: 300000 });
+    await page.click('#play');
+    play = await page.evaluate(() => new Promise(resolve => {
+      const seen = [];
+      const look = () => {
+        const k = window.__macromd.loadedFrame;
+        if (!seen.length || seen[seen.length - 1].k !== k) seen.push({ k, t: performance.now() });
+        if (seen.length >= 5) resolve((seen[4].t - seen[2].t) / 2000); else setTimeout(look, 20);
+      };
+      look();
+    }));
+    await page.click('#play');
+  }
   await page.screenshot({ path: process.env.FPS_SCREENSHOT || path.join(os.tmpdir(), 'macromd-fps.png') });
-  console.log(JSON.stringify({ ...info, full, interact, first_load_s: load, next_frame_s: scrub }));
+  console.log(JSON.stringify({ ...info, full, interact, first_load_s: load, next_frame_s: scrub, play_s_per_frame: play }));
   await context.close();
 })();
