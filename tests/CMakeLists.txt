@@ -55,15 +55,17 @@ set_tests_properties(Python.MacromdPackage PROPERTIES TIMEOUT 300
 # ParaView itself (Debian's paraview + python3-paraview, whose pvpython runs without a display:
 # nothing is rendered) reads the VTU trajectory and the VTI field series (docs/file-formats.md).
 find_program(MACROMD_PVPYTHON pvpython)
-if(MACROMD_PVPYTHON)
+# EXISTS as well: find_program keeps a path found once in the cache after the package is gone
+# (installing python3-vtk9 removes python3-paraview).
+if(MACROMD_PVPYTHON AND EXISTS "${MACROMD_PVPYTHON}")
   add_test(NAME ParaView.ReadsTrajectoryAndFieldSeries
     COMMAND ${MACROMD_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/paraview_read_test.py
             $<TARGET_FILE:macromd_cli> ${CMAKE_CURRENT_BINARY_DIR}/paraview_read)
   set_tests_properties(ParaView.ReadsTrajectoryAndFieldSeries PROPERTIES TIMEOUT 300
     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 else()
-  message(WARNING "pvpython not found: ParaView's reading test is not registered "
-                  "(scripts/setup installs paraview and python3-paraview)")
+  message(STATUS "pvpython not found: ParaView's reading test is not registered (Debian's "
+                 "python3-paraview, which conflicts with python3-vtk9; docs/file-formats.md)")
 endif()
 add_test(NAME Python.ExamplePlot
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/examples/python/plot_run.py
