@@ -64,13 +64,11 @@ std::optional<double> value_at(const Curve& b, double t) {
 
 }  // namespace
 
-std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
-                                                     const std::vector<std::string>& runs,
-                                                     const std::vector<std::string>& labels,
-                                                     const std::vector<double>& x,
-                                                     const std::vector<std::string>& columns,
-                                                     const std::vector<double>& divisor,
-                                                     const std::string& x_label) {
+std::vector<CurveDifference> write_curve_convergence(
+    const std::string& dir, const std::vector<std::string>& runs,
+    const std::vector<std::string>& labels, const std::vector<double>& x,
+    const std::vector<std::string>& columns, const std::vector<double>& divisor,
+    const std::string& x_label, const std::vector<std::string>& legend) {
   std::vector<CurveDifference> rows;
   LinePlot plot;
   plot.title = "thermo curves of the sweep's runs (each divided by its divisor)";
@@ -86,8 +84,9 @@ std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
     std::vector<Curve> curves;
     for (std::size_t r = 0; r < runs.size(); ++r) {
       curves.push_back(read_curve(runs[r], column, divisor.empty() ? 1.0 : divisor[r]));
-      plot.series.push_back({columns.size() == 1 ? labels[r] : labels[r] + " " + column,
-                             curves.back().t, curves.back().y});
+      const std::string& name = legend.size() == runs.size() ? legend[r] : labels[r];
+      plot.series.push_back(
+          {columns.size() == 1 ? name : name + " " + column, curves.back().t, curves.back().y});
     }
     PlotSeries relative{column, {}, {}};
     for (std::size_t r = 1; r < runs.size(); ++r) {

@@ -20,14 +20,14 @@ struct CurveDifference {
   double l2 = 0.0, relative_l2 = 0.0;
 };
 
-// `runs`: run directories in order, `labels` their names, `x` their place, `divisor` one per
-// run (empty: 1). RunError naming the file when a thermo.csv lacks a column.
-std::vector<CurveDifference> write_curve_convergence(const std::string& dir,
-                                                     const std::vector<std::string>& runs,
-                                                     const std::vector<std::string>& labels,
-                                                     const std::vector<double>& x,
-                                                     const std::vector<std::string>& columns,
-                                                     const std::vector<double>& divisor,
-                                                     const std::string& x_label = "x");
+// `runs`: run directories in order, `labels` their names (in curves.csv), `x` their place,
+// `divisor` one per run (empty: 1), `legend` their names in curves.png (empty: the labels; a
+// size series' labels are its long lists of values). RunError naming the file when a
+// thermo.csv lacks a column.
+std::vector<CurveDifference> write_curve_convergence(
+    const std::string& dir, const std::vector<std::string>& runs,
+    const std::vector<std::string>& labels, const std::vector<double>& x,
+    const std::vector<std::string>& columns, const std::vector<double>& divisor,
+    const std::string& x_label = "x", const std::vector<std::string>& legend = {});
 
 }  // namespace macromd
