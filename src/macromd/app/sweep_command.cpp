@@ -544,11 +544,13 @@ int sweep_command(const SweepOptions& options) {
     write_file_atomically((fs::path(out) / "panel.png").string(), compose_panels_png(frames));
   }
   if (!curves.empty()) {
-    std::vector<std::string> first_replicas;
-    for (std::size_t r = 0; r < planned.size(); r += copies)
-      first_replicas.push_back(planned[r].dir);
-    for (const CurveDifference& d : write_curve_convergence(out, first_replicas, labels, x, curves,
-                                                            curve_divisor, x_label, titles))
+    std::vector<std::vector<std::string>> replicas;  // per value, its runs
+    for (std::size_t r = 0; r < planned.size(); ++r) {
+      if (r % static_cast<std::size_t>(copies) == 0) replicas.emplace_back();
+      replicas.back().push_back(planned[r].dir);
+    }
+    for (const CurveDifference& d :
+         write_curve_convergence(out, replicas, labels, x, curves, curve_divisor, x_label, titles))
       fmt::print("curve {:<24} {:<22} -> {:<22} L2 {:>10.4g}  relative {:>8.4g}\n", d.column,
                  d.from, d.to, d.l2, d.relative_l2);
   }

@@ -62,10 +62,35 @@ std::optional<double> value_at(const Curve& b, double t) {
   return std::nullopt;
 }
 
+// The mean of the replicas' curves, on the first replica's times (the others interpolated),
+// at the times every replica covers.
+Curve mean_curve(const std::vector<std::string>& replicas, const std::string& column,
+                 double divisor) {
+  Curve first = read_curve(replicas.front(), column, divisor);
+  if (replicas.size() == 1) return first;
+  std::vector<double> sum = first.y;
+  std::vector<std::size_t> count(first.t.size(), 1);
+  for (std::size_t k = 1; k < replicas.size(); ++k) {
+    const Curve other = read_curve(replicas[k], column, divisor);
+    for (std::size_t i = 0; i < first.t.size(); ++i)
+      if (const auto v = value_at(other, first.t[i])) {
+        sum[i] += *v;
+        ++count[i];
+      }
+  }
+  Curve mean;
+  for (std::size_t i = 0; i < first.t.size(); ++i)
+    if (count[i] == replicas.size()) {
+      mean.t.push_back(first.t[i]);
+      mean.y.push_back(sum[i] / static_cast<double>(count[i]));
+    }
+  return mean;
+}
+
 }  // namespace
 
 std::vector<CurveDifference> write_curve_convergence(
-    const std::string& dir, const std::vector<std::string>& runs,
+    const std::string& dir, const std::vector<std::vector<std::string>>& runs,
     const std::vector<std::string>& labels, const std::vector<double>& x,
     const std::vector<std::string>& columns, const std::vector<double>& divisor,
     const std::string& x_label, const std::vector<std::string>& legend) {
@@ -83,7 +108,7 @@ std::vector<CurveDifference> write_curve_convergence(
   for (const std::string& column : columns) {
     std::vector<Curve> curves;
     for (std::size_t r = 0; r < runs.size(); ++r) {
-      curves.push_back(read_curve(runs[r], column, divisor.empty() ? 1.0 : divisor[r]));
+      curves.push_back(mean_curve(runs[r], column, divisor.empty() ? 1.0 : divisor[r]));
       const std::string& name = legend.size() == runs.size() ? legend[r] : labels[r];
       plot.series.push_back(
           {columns.size() == 1 ? name : name + " " + column, curves.back().t, curves.back().y});

@@ -3,7 +3,7 @@
 // over time converge as the number of particles grows? For each listed thermo column, the
 // curves of successive runs of a sweep (each divided by its run's divisor) are compared on the
 // earlier run's thermo times (the later one linearly interpolated in time, over the times both
-// cover):
+// cover; a run with replicas is the mean of its replicas' curves):
 //   l2 = sqrt(mean_t (a(t) - b(t))^2),   relative_l2 = l2 / sqrt(mean_t b(t)^2).
 // Writes DIR/curves.csv (`from,to,x,column,samples,l2,relative_l2`) and DIR/curves.png (every
 // run's scaled curve against time, one plot line per run and column) and DIR/curves_l2.png
@@ -20,12 +20,13 @@ struct CurveDifference {
   double l2 = 0.0, relative_l2 = 0.0;
 };
 
-// `runs`: run directories in order, `labels` their names (in curves.csv), `x` their place,
+// `runs`: run directories in order, each value's replicas (one or more, the curve is their
+// mean on the first one's thermo times), `labels` their names (in curves.csv), `x` their place,
 // `divisor` one per run (empty: 1), `legend` their names in curves.png (empty: the labels; a
 // size series' labels are its long lists of values). RunError naming the file when a
 // thermo.csv lacks a column.
 std::vector<CurveDifference> write_curve_convergence(
-    const std::string& dir, const std::vector<std::string>& runs,
+    const std::string& dir, const std::vector<std::vector<std::string>>& runs,
     const std::vector<std::string>& labels, const std::vector<double>& x,
     const std::vector<std::string>& columns, const std::vector<double>& divisor,
     const std::string& x_label = "x", const std::vector<std::string>& legend = {});
