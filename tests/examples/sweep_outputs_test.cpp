@@ -99,8 +99,11 @@ TEST(SweepSummary, HoldsTheFinalValueOfEveryProbe) {
 // curves (each divided by its divisor), and curves.csv holds the L2 difference of those means,
 // as computed here from the replicas' own thermo.csv. The warm crystal (T = 0.1 at the start)
 // with pulses of 0.1 and 0.2 sigma / tau; kinetic energy per particle, the second run's divided
-// by 2; seeds 21 and 22 give different curves, so the mean is not either replica's.
-TEST(SweepCurves, AreTheMeanOfTheReplicasAndTheirL2IsTheMeans) {
+// by 2; seeds 21 and 22 give different curves, so the mean is not either replica's. The second
+// run lasts twice as long with thermo rows twice as far apart, and `curve_time_divisor` halves
+// its time: row i of one is compared with row i of the other (the crystal shares its heat over
+// the first tau, so the kinetic energy at t and at 2 t differ).
+TEST(SweepCurves, AreTheMeanOfTheReplicasOnTheScaledTimeAndTheirL2IsTheMeans) {
   TempDir tmp;
   const auto scenario = tmp.path() / "warm-pulse.toml";
   {
@@ -108,17 +111,17 @@ TEST(SweepCurves, AreTheMeanOfTheReplicasAndTheirL2IsTheMeans) {
     std::ofstream out(scenario);
     out << in.rdbuf()
         << "\n[[sweep]]\nname = \"pulses\"\nx = [1.0, 2.0]\ncurves = [\"kinetic_energy\"]\n"
-           "curve_divisor = [1.0, 2.0]\n[sweep.set]\n"
-           "\"body.pulse.velocity\" = [[0.1, 0.0], [0.2, 0.0]]\n";
+           "curve_divisor = [1.0, 2.0]\ncurve_time_divisor = [1.0, 2.0]\n[sweep.set]\n"
+           "\"body.pulse.velocity\" = [[0.1, 0.0], [0.2, 0.0]]\n"
+           "\"stage.pulse.steps\" = [200, 400]\n\"output.thermo\" = [20, 40]\n";
   }
   const std::string out = (tmp.path() / "sweep").string();
   std::string warm;
   for (const char* body : {"left", "pulse", "right"})
     warm += fmt::format(" --set body.{}.temperature=0.1", body);
-  const std::string command = fmt::format(
-      "sweep {} --series pulses --replicas 2 --out {} --set stage.pulse.steps=200 "
-      "--set output.thermo=20 --set 'output.trajectory=[]'{}",
-      scenario.string(), out, warm);
+  const std::string command =
+      fmt::format("sweep {} --series pulses --replicas 2 --out {} --set 'output.trajectory=[]'{}",
+                  scenario.string(), out, warm);
   const Result result = run_macromd(command);
   ASSERT_EQ(result.status, 0) << command << "\n" << result.output;
 

@@ -384,7 +384,7 @@ int sweep_command(const SweepOptions& options) {
     throw InputError("sweep: give --series or --set-list, not both");
   std::vector<SetList> lists;
   for (const std::string& a : options.set_lists) lists.push_back(parse_set_list(a));
-  std::vector<double> declared_x, curve_divisor;
+  std::vector<double> declared_x, curve_divisor, curve_time_divisor;
   std::string declared_x_label;
   std::vector<std::string> curves, plot;
   std::string plot_label;
@@ -395,6 +395,7 @@ int sweep_command(const SweepOptions& options) {
     declared_x_label = series.x_label;
     curves = series.curves;
     curve_divisor = series.curve_divisor;
+    curve_time_divisor = series.curve_time_divisor;
     plot = series.plot;
     plot_label = series.plot_label;
   }
@@ -549,8 +550,8 @@ int sweep_command(const SweepOptions& options) {
       if (r % static_cast<std::size_t>(copies) == 0) replicas.emplace_back();
       replicas.back().push_back(planned[r].dir);
     }
-    for (const CurveDifference& d :
-         write_curve_convergence(out, replicas, labels, x, curves, curve_divisor, x_label, titles))
+    for (const CurveDifference& d : write_curve_convergence(
+             out, replicas, labels, x, curves, curve_divisor, x_label, titles, curve_time_divisor))
       fmt::print("curve {:<24} {:<22} -> {:<22} L2 {:>10.4g}  relative {:>8.4g}\n", d.column,
                  d.from, d.to, d.l2, d.relative_l2);
   }

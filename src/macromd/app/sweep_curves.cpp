@@ -22,8 +22,9 @@ struct Curve {
   std::vector<double> t, y;
 };
 
-// `time` and `column` of a run's thermo.csv, y divided by `divisor`.
-Curve read_curve(const std::string& run, const std::string& column, double divisor) {
+// `time` and `column` of a run's thermo.csv, y divided by `divisor`, t by `time_divisor`.
+Curve read_curve(const std::string& run, const std::string& column, double divisor,
+                 double time_divisor) {
   const std::string path = (fs::path(run) / "thermo.csv").string();
   std::ifstream in(path);
   if (!in) throw RunError(fmt::format("cannot read {}", path));
@@ -45,7 +46,7 @@ Curve read_curve(const std::string& run, const std::string& column, double divis
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
     if (cells.size() <= std::max(t_at, y_at)) continue;
-    curve.t.push_back(std::stod(cells[t_at]));
+    curve.t.push_back(std::stod(cells[t_at]) / time_divisor);
     curve.y.push_back(std::stod(cells[y_at]) / divisor);
   }
   return curve;
@@ -65,13 +66,13 @@ std::optional<double> value_at(const Curve& b, double t) {
 // The mean of the replicas' curves, on the first replica's times (the others interpolated),
 // at the times every replica covers.
 Curve mean_curve(const std::vector<std::string>& replicas, const std::string& column,
-                 double divisor) {
-  Curve first = read_curve(replicas.front(), column, divisor);
+                 double divisor, double time_divisor) {
+  Curve first = read_curve(replicas.front(), column, divisor, time_divisor);
   if (replicas.size() == 1) return first;
   std::vector<double> sum = first.y;
   std::vector<std::size_t> count(first.t.size(), 1);
   for (std::size_t k = 1; k < replicas.size(); ++k) {
-    const Curve other = read_curve(replicas[k], column, divisor);
+    const Curve other = read_curve(replicas[k], column, divisor, time_divisor);
     for (std::size_t i = 0; i < first.t.size(); ++i)
       if (const auto v = value_at(other, first.t[i])) {
         sum[i] += *v;
@@ -93,11 +94,12 @@ std::vector<CurveDifference> write_curve_convergence(
     const std::string& dir, const std::vector<std::vector<std::string>>& runs,
     const std::vector<std::string>& labels, const std::vector<double>& x,
     const std::vector<std::string>& columns, const std::vector<double>& divisor,
-    const std::string& x_label, const std::vector<std::string>& legend) {
+    const std::string& x_label, const std::vector<std::string>& legend,
+    const std::vector<double>& time_divisor) {
   std::vector<CurveDifference> rows;
   LinePlot plot;
   plot.title = "thermo curves of the sweep's runs (each divided by its divisor)";
-  plot.x_label = "time (tau)";
+  plot.x_label = time_divisor.empty() ? "time (tau)" : "time / curve_time_divisor (tau)";
   plot.y_label = columns.size() == 1 ? columns.front() : "value";
   std::string csv = "from,to,x,column,samples,l2,relative_l2\n";
   LinePlot differences;
@@ -108,7 +110,8 @@ std::vector<CurveDifference> write_curve_convergence(
   for (const std::string& column : columns) {
     std::vector<Curve> curves;
     for (std::size_t r = 0; r < runs.size(); ++r) {
-      curves.push_back(mean_curve(runs[r], column, divisor.empty() ? 1.0 : divisor[r]));
+      curves.push_back(mean_curve(runs[r], column, divisor.empty() ? 1.0 : divisor[r],
+                                  time_divisor.empty() ? 1.0 : time_divisor[r]));
       const std::string& name = legend.size() == runs.size() ? legend[r] : labels[r];
       plot.series.push_back(
           {columns.size() == 1 ? name : name + " " + column, curves.back().t, curves.back().y});

@@ -24,11 +24,14 @@ struct CurveDifference {
 // mean on the first one's thermo times), `labels` their names (in curves.csv), `x` their place,
 // `divisor` one per run (empty: 1), `legend` their names in curves.png (empty: the labels; a
 // size series' labels are its long lists of values). RunError naming the file when a
-// thermo.csv lacks a column.
+// thermo.csv lacks a column. `time_divisor`, one per run (empty: 1), divides each run's time
+// axis before the comparison, e.g. by the side scale when the process is slower in a larger
+// system: the curves are then compared on time / divisor.
 std::vector<CurveDifference> write_curve_convergence(
     const std::string& dir, const std::vector<std::vector<std::string>>& runs,
     const std::vector<std::string>& labels, const std::vector<double>& x,
     const std::vector<std::string>& columns, const std::vector<double>& divisor,
-    const std::string& x_label = "x", const std::vector<std::string>& legend = {});
+    const std::string& x_label = "x", const std::vector<std::string>& legend = {},
+    const std::vector<double>& time_divisor = {});
 
 }  // namespace macromd

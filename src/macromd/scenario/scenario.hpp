@@ -271,6 +271,9 @@ struct SweepSection {
   // whose width grows with the system); empty divisor: 1.
   std::vector<std::string> curves;
   std::vector<double> curve_divisor;
+  // Each run's time divided by its entry before the comparison (e.g. the side scale, when the
+  // same process takes longer in a larger system); empty: 1.
+  std::vector<double> curve_time_divisor;
   // One value per run from its thermo.csv ("column" its last value, "min:column" /
   // "max:column" its extremes), drawn against x in plot.png and added to summary.csv.
   std::vector<std::string> plot;

@@ -351,6 +351,7 @@ std::vector<SectionSpec> make_schema() {
     key("x_label", "string", "", "the first key", "the plots' axis name"),
     key("curves", "list of strings", "", "[]", "thermo columns compared over time between successive runs"),
     key("curve_divisor", "list of numbers > 0", "", "all 1", "each run's curve divided by its entry"),
+    key("curve_time_divisor", "list of numbers > 0", "", "all 1", "each run's time axis divided by its entry before the curves are compared"),
     key("plot", "list of strings", "", "[]", "thermo columns, each as `column` (last value), `min:column` or `max:column` over the run, drawn against x"),
     key("plot_label", "string", "", "the entry", "the plot's y axis name"),
    }},

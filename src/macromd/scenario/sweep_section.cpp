@@ -71,6 +71,9 @@ std::vector<SweepSection> read_sweep_sections(const TableReader& root) {
     s.curve_divisor = numbers("curve_divisor");
     for (const double d : s.curve_divisor)
       t.check(d > 0.0, "curve_divisor", fmt::format("must be > 0, got {}", d));
+    s.curve_time_divisor = numbers("curve_time_divisor");
+    for (const double d : s.curve_time_divisor)
+      t.check(d > 0.0, "curve_time_divisor", fmt::format("must be > 0, got {}", d));
     s.curves = t.strings("curves").value_or(std::vector<std::string>{});
     s.x_label = t.string("x_label").value_or("");
     s.plot = t.strings("plot").value_or(std::vector<std::string>{});
