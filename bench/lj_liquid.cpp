@@ -2,7 +2,12 @@
 // same lattice, density, temperature, cutoff, skin and timestep, NVE. Prints one line,
 //   macromd D=<d> N=<n> steps=<s> threads=<t> loop_seconds=<t> atom_steps_per_second=<r>
 //   rebuilds=<k>
-// which bench/compare_lammps parses. The loop excludes set-up, as LAMMPS's "Loop time" does.
+// which bench/compare_lammps parses, then the seconds of each phase of the step over the set-up
+// and the run (engine/phase_timers.hpp) and each one's share of their sum:
+//   phases integrate=<s> ... neighbor=<s> force=<s> observers=<s>
+//   shares integrate=<%> ... neighbor=<%> force=<%> observers=<%> rebuild=<%>
+// (rebuild: domain + halo + neighbor, everything a neighbour-list rebuild costs). The loop excludes
+// set-up, as LAMMPS's "Loop time" does.
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -41,6 +46,16 @@ int run(int cells, std::int64_t steps, double density, double temperature, int t
       "rebuilds={}\n",
       D, n, steps, omp_get_max_threads(), seconds, static_cast<double>(n) * steps / seconds,
       sim.neighbors().rebuilds());
+  const PhaseTimers& t = sim.timings();
+  std::string phases = "phases", shares = "shares";
+  for (int k = 0; k < kPhaseCount; ++k) {
+    const double s = t.seconds(static_cast<Phase>(k));
+    phases += fmt::format(" {}={:.4f}", kPhaseName[k], s);
+    shares += fmt::format(" {}={:.1f}", kPhaseName[k], 100.0 * s / t.total());
+  }
+  const double rebuild =
+      t.seconds(Phase::kDomain) + t.seconds(Phase::kHalo) + t.seconds(Phase::kNeighbor);
+  fmt::print("{}\n{} rebuild={:.1f}\n", phases, shares, 100.0 * rebuild / t.total());
   return 0;
 }
 

@@ -25,10 +25,11 @@ std::size_t engine_bytes(const Simulation<D>& sim) {
   const auto& p = sim.system().particles;
   const auto& list = sim.neighbors();
   const std::size_t all = p.size(), owned = p.n_local();
-  // Per particle and ghost: x, v, species, id, group; per owned: f, pe, virial, x at build.
+  // Per particle and ghost: x, v, species, id, group; per owned: f, pe, virial, image; the
+  // neighbour list's table, positions at the last build and cell grid.
   std::size_t bytes = all * (2 * D * sizeof(double) + sizeof(int) * 2 + sizeof(std::int64_t));
-  bytes += owned * ((2 * D + 1 + kSymComponents<D>)*sizeof(double) + sizeof(std::uint32_t));
-  bytes += list.blocks() * list.stride() * kLanes * sizeof(std::uint32_t);
+  bytes += owned * ((D + 1 + kSymComponents<D>)*sizeof(double) + D * sizeof(int));
+  bytes += list.bytes();
   return bytes;
 }
 
@@ -135,8 +136,8 @@ int check_scenario(const Scenario& scenario, const CommonOptions& options, int r
   }
   prepare_from_scenario(sim, scenario);
   const std::size_t bytes = engine_bytes(sim);
-  fmt::print("memory: {:.1f} MB in the engine ({} ghosts, {} neighbour slots per particle)\n",
-             bytes / 1e6, sim.system().particles.n_ghost(), sim.neighbors().stride());
+  fmt::print("memory: {:.1f} MB in the engine ({} ghosts, longest neighbour row {})\n", bytes / 1e6,
+             sim.system().particles.n_ghost(), sim.neighbors().longest_row());
   fmt::print(
       "memory estimated before building: {} at the peak{}\n", format_bytes(estimate.total()),
       limit ? fmt::format(", {} available ({})", format_bytes(limit->bytes), limit->source) : "");

@@ -63,8 +63,8 @@ XyzFrame system_frame(const System<D>& system) {
 
 template <int D>
 XyzFrame last_good_frame(const System<D>& system, const LastGoodState<D>& good) {
-  XyzFrame frame = frame_of<D>(system, good.step, good.time, good.x, good.v, good.id, good.species,
-                               good.group, good.id.size());
+  XyzFrame frame = frame_of<D>(system, good.step, good.time, good.positions(), good.v, good.id,
+                               good.species, good.group, good.id.size());
   frame.info["Velocity"] = "half_step";
   return frame;
 }

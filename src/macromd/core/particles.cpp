@@ -9,9 +9,21 @@ namespace {
 // The last sort epoch handed out, process-wide (Particles::layout_epoch).
 std::atomic<std::uint64_t> last_epoch{0};
 
+// Appends a ghost's value to a column, growing it by an eighth when full rather than doubling
+// it: a column of 1e6 owned particles would otherwise hold room for 2e6 for its 1e4 ghosts.
+// `value` by value: it may be an element of the column itself, which the reserve moves.
+template <typename T>
+void append(std::vector<T>& column, std::type_identity_t<T> value) {
+  if (column.size() == column.capacity()) column.reserve(column.size() + column.size() / 8 + 16);
+  column.push_back(value);
+}
+
 template <typename T>
 void permute_column(std::vector<T>& column, std::span<const std::uint32_t> order) {
-  std::vector<T> out(order.size());
+  // The new column keeps the old one's capacity: room for the ghosts that follow each sort.
+  std::vector<T> out;
+  out.reserve(column.capacity());
+  out.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = column[order[k]];
   column.swap(out);
 }
@@ -58,12 +70,12 @@ void Particles<D>::clear_ghosts() {
 template <int D>
 void Particles<D>::add_ghost(std::size_t source, const Vec<D>& shift) {
   for (int d = 0; d < D; ++d) {
-    x[d].push_back(x[d][source] + shift[d]);
-    v[d].push_back(v[d][source]);
+    append(x[d], x[d][source] + shift[d]);
+    append(v[d], v[d][source]);
   }
-  species.push_back(species[source]);
-  id.push_back(id[source]);
-  group.push_back(group[source]);
+  append(species, species[source]);
+  append(id, id[source]);
+  append(group, group[source]);
   new_layout();
 }
 
@@ -71,24 +83,24 @@ template <int D>
 void Particles<D>::add_ghost(const Vec<D>& r, const Vec<D>& u, int species_index,
                              std::int64_t global_id, int group_index) {
   for (int d = 0; d < D; ++d) {
-    x[d].push_back(r[d]);
-    v[d].push_back(u[d]);
+    append(x[d], r[d]);
+    append(v[d], u[d]);
   }
-  species.push_back(species_index);
-  id.push_back(global_id);
-  group.push_back(group_index);
+  append(species, species_index);
+  append(id, global_id);
+  append(group, group_index);
   new_layout();
 }
 
 template <int D>
 void Particles<D>::add_far_ghost(const Vec<D>& r) {
   for (int d = 0; d < D; ++d) {
-    x[d].push_back(r[d]);
-    v[d].push_back(0.0);
+    append(x[d], r[d]);
+    append(v[d], 0.0);
   }
-  species.push_back(0);
-  id.push_back(-1);
-  group.push_back(0);
+  append(species, 0);
+  append(id, -1);
+  append(group, 0);
   new_layout();
 }
 
@@ -162,6 +174,22 @@ void Particles<D>::read_state(StateReader& in) {
   pe.assign(n_local_, 0.0);
   for (auto& column : virial) column.assign(n_local_, 0.0);
   new_layout();
+}
+
+template <int D>
+void Particles<D>::shrink_to_fit() {
+  const auto shrink = [](auto& column) { column.shrink_to_fit(); };
+  for (int d = 0; d < D; ++d) {
+    shrink(x[d]);
+    shrink(v[d]);
+    shrink(f[d]);
+    shrink(image[d]);
+  }
+  shrink(species);
+  shrink(id);
+  shrink(group);
+  shrink(pe);
+  for (auto& c : virial) shrink(c);
 }
 
 template <int D>

@@ -58,6 +58,10 @@ std::size_t CellGrid<D>::index_of(const std::array<int, D>& c) const {
 
 template <int D>
 void CellGrid<D>::bin(const std::array<std::vector<double>, D>& x, std::size_t n) {
+  // The domain's sort bins the owned particles, the neighbour list all of them: room for the
+  // larger without the doubling of a plain resize.
+  for (auto* column : {&cell_index_, &members_})
+    if (column->capacity() < n) column->reserve(n + n / 16);
   cell_index_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

@@ -37,8 +37,16 @@ class CellGrid {
   [[nodiscard]] std::span<const std::uint32_t> members(std::size_t cell) const {
     return {members_.data() + cell_start_[cell], members_.data() + cell_start_[cell + 1]};
   }
+  // Every binned particle, cell after cell (each cell's in increasing index order): the order
+  // of a sort by cell.
+  [[nodiscard]] std::span<const std::uint32_t> members_in_cell_order() const { return members_; }
   // Cell of each binned particle.
   [[nodiscard]] std::span<const std::uint32_t> cell_index() const { return cell_index_; }
+  // Bytes held (capacities).
+  [[nodiscard]] std::size_t bytes() const {
+    return (cell_start_.capacity() + members_.capacity() + cell_index_.capacity()) *
+           sizeof(std::uint32_t);
+  }
 
  private:
   Vec<D> lo_{};

@@ -31,7 +31,7 @@ bool Domain<D>::needs_update(const System<D>& system) const {
 }
 
 template <int D>
-std::int64_t Domain<D>::update(System<D>& system) {
+std::int64_t Domain<D>::update(System<D>& system, CellGrid<D>* grid) {
   system.particles.clear_ghosts();
   require_finite_positions(system);
   last_removed_ = remove_escaped(system);
@@ -42,20 +42,16 @@ std::int64_t Domain<D>::update(System<D>& system) {
     last_removed_ = all;
     migration_->migrate(system.particles, system.box);
   }
-  sort_in_cell_order(system);
+  sort_in_cell_order(system, grid ? *grid : own_grid_);
   return last_removed_;
 }
 
 template <int D>
-void Domain<D>::sort_in_cell_order(System<D>& system) {
+void Domain<D>::sort_in_cell_order(System<D>& system, CellGrid<D>& grid) {
   auto& p = system.particles;
-  grid_.define_for(system.box, range_);
-  grid_.bin(p.x, p.n_local());
-  order_.clear();
-  order_.reserve(p.n_local());
-  for (std::size_t c = 0; c < grid_.cell_count(); ++c)
-    for (std::uint32_t i : grid_.members(c)) order_.push_back(i);
-  p.permute(order_);
+  grid.define_for(system.box, range_);
+  grid.bin(p.x, p.n_local());
+  p.permute(grid.members_in_cell_order());
 }
 
 template class Domain<2>;

@@ -28,22 +28,26 @@ class Domain {
   // through an open face.
   [[nodiscard]] bool needs_update(const System<D>& system) const;
   // Runs the four jobs above on the owned particles (ghosts are dropped first). Returns how many
-  // particles were removed.
-  std::int64_t update(System<D>& system);
+  // particles were removed. The sort bins into `grid` when given, else into a grid of its own:
+  // the engine lends the neighbour list's, which bins all the particles again right after, so
+  // that the two never hold one each.
+  std::int64_t update(System<D>& system, CellGrid<D>* grid = nullptr);
 
   // Makes the domain step one of a run over several ranks (none: the serial step).
   void set_migration(std::unique_ptr<Migration<D>> migration) { migration_ = std::move(migration); }
+
+  // Bytes held between updates (the sort's cell grid).
+  [[nodiscard]] std::size_t bytes() const { return own_grid_.bytes(); }
 
   // Particles removed through open faces by the last update (on all ranks).
   [[nodiscard]] std::int64_t last_removed() const { return last_removed_; }
 
  private:
-  void sort_in_cell_order(System<D>& system);
+  void sort_in_cell_order(System<D>& system, CellGrid<D>& grid);
 
   double range_;
   std::int64_t last_removed_ = 0;
-  CellGrid<D> grid_;
-  std::vector<std::uint32_t> order_;
+  CellGrid<D> own_grid_;
   std::unique_ptr<Migration<D>> migration_;
 };
 

@@ -13,6 +13,18 @@
 #include "macromd/parallel/rank_migration.hpp"
 
 namespace macromd {
+namespace {
+
+template <int D>
+bool velocities_finite(const System<D>& system) {
+  const Particles<D>& p = system.particles;
+  for (int d = 0; d < D; ++d)
+    for (std::size_t i = 0; i < p.n_local(); ++i)
+      if (!std::isfinite(p.v[d][i])) return false;
+  return true;
+}
+
+}  // namespace
 
 template <int D>
 Simulation<D>::Simulation(System<D> system, ForceField<D> forces, EngineSettings settings)
@@ -213,7 +225,8 @@ void Simulation<D>::rebuild_neighbors() {
   const double range = neighbors_.cutoff() + neighbors_.skin();
   {
     const auto timer = timers_.time(Phase::kDomain);
-    domain_.update(system_);  // finite check, escapes removed, wrap, sort (a new sort epoch)
+    // Finite check, escapes removed, wrap, sort (a new sort epoch), in the list's cell grid.
+    domain_.update(system_, &neighbors_.cell_grid());
   }
   {
     const auto timer = timers_.time(Phase::kHalo);
@@ -236,8 +249,15 @@ void Simulation<D>::update_neighbors() {
     if (comm_) stale = comm_->any(stale);  // every rank rebuilds, or none
   }
   if (stale) {
+    // The last good state may share the list's positions at its build, which the rebuild
+    // replaces: it keeps its own copy when the new state could not replace it (a velocity is
+    // not finite; non-finite positions stop the run in the domain step, before the list).
+    if (comm_ || !velocities_finite(system_)) last_good_.keep_own_positions();
     rebuild_neighbors();
-    last_good_.take(system_);  // positions just checked finite by the domain step
+    if (comm_)
+      last_good_.take(system_);  // migration may have brought particles of any state
+    else
+      last_good_.take_at_build(system_, neighbors_.positions_at_build());
     return;
   }
   const auto timer = timers_.time(Phase::kHalo);
@@ -287,6 +307,7 @@ void Simulation<D>::prepare() {
   validate_setup(system_, settings_);
   if (grid_) keep_owned(system_.particles, *grid_);
   integrator_.set_clock_origin(system_.step, system_.time);
+  system_.particles.shrink_to_fit();  // the builders appended one particle at a time
   rebuild_neighbors();
   if (comm_)
     validate_start_distances_on_all_ranks();
@@ -402,6 +423,45 @@ void Simulation<D>::restore(StateReader& in) {
   if (!in.at_end()) throw RunError("the saved state has more bytes than this run reads");
   last_good_.take(system_);
   ready_ = true;
+}
+
+namespace {
+
+template <typename T>
+std::size_t capacity_bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+template <typename T, std::size_t K>
+std::size_t capacity_bytes(const std::array<std::vector<T>, K>& columns) {
+  std::size_t total = 0;
+  for (const auto& c : columns) total += capacity_bytes(c);
+  return total;
+}
+
+}  // namespace
+
+template <int D>
+std::vector<typename Simulation<D>::MemoryShare> Simulation<D>::memory_held() const {
+  const Particles<D>& p = system_.particles;
+  const LastGoodState<D>& g = last_good_;
+  return {
+      {"particles: x, v", capacity_bytes(p.x) + capacity_bytes(p.v)},
+      {"particles: f", capacity_bytes(p.f)},
+      {"particles: id, species, group",
+       capacity_bytes(p.id) + capacity_bytes(p.species) + capacity_bytes(p.group)},
+      {"particles: image", capacity_bytes(p.image)},
+      {"particles: pe, virial", capacity_bytes(p.pe) + capacity_bytes(p.virial)},
+      {"neighbour table", neighbors_.table().bytes()},
+      {"neighbour positions at build", neighbors_.positions_at_build_bytes()},
+      {"cell grid (neighbour list)", neighbors_.grid_bytes()},
+      {"cell grid (domain sort)", domain_.bytes()},
+      {"halo (ghost sources, shifts)",
+       halo_->size() * (sizeof(std::uint32_t) + D * sizeof(double))},
+      {"last good state (positions shared when possible)",
+       capacity_bytes(g.x) + capacity_bytes(g.v) + capacity_bytes(g.id) +
+           capacity_bytes(g.species) + capacity_bytes(g.group)},
+      {"whole-step velocities (observers)", capacity_bytes(velocity_scratch_)},
+  };
 }
 
 template class Simulation<2>;

@@ -90,7 +90,19 @@ class Simulation {
   [[nodiscard]] const EngineSettings& settings() const { return settings_; }
   [[nodiscard]] std::array<std::vector<double>, D> whole_step_velocities() const;
   // The state at the last neighbour-list build that was finite (for a run that goes unstable).
-  [[nodiscard]] const LastGoodState<D>& last_good() const { return last_good_; }
+  // Its positions may be the neighbour list's (LastGoodState::take_at_build): pointed at anew
+  // here, so that a Simulation moved since still reads its own.
+  [[nodiscard]] const LastGoodState<D>& last_good() const {
+    if (last_good_.shared_x) last_good_.shared_x = &neighbors_.positions_at_build();
+    return last_good_;
+  }
+
+  // What the engine holds between steps, by owner, in bytes of capacity (bench/memory.cpp).
+  struct MemoryShare {
+    std::string what;
+    std::size_t bytes = 0;
+  };
+  [[nodiscard]] std::vector<MemoryShare> memory_held() const;
 
  private:
   struct Due {
@@ -126,7 +138,7 @@ class Simulation {
   PhaseTimers timers_;
   bool prepared_ = false;
   bool ready_ = false;
-  LastGoodState<D> last_good_;
+  mutable LastGoodState<D> last_good_;  // mutable: see last_good()
   const Communicator* comm_ = nullptr;  // set by distribute()
   std::optional<ProcessorGrid<D>> grid_;
   GatheredSystem<D> gathered_;  // rank 0's view for observers

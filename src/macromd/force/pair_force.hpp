@@ -42,15 +42,16 @@ class PairForce final : public ForceTerm<D> {
 
  private:
   // kLanes particles of one block per SIMD vector: lane k reads particle k's m-th neighbour
-  // (see neighbor_list.hpp). Padded entries point at the far ghost and fail the cutoff test.
+  // (see neighbor/neighbor_table.hpp). Padded entries (m beyond the lane's count) are valid
+  // indices whose terms are masked to zero, exactly as a pair beyond the cutoff.
   template <bool kTally, bool kMixed>
   void loop(System<D>& system, const NeighborList<D>& neighbors) const {
     constexpr int kSym = kSymComponents<D>;
     auto& p = system.particles;
     const std::size_t n = p.n_local();
-    const std::size_t n_blocks = neighbors.blocks();
-    const std::uint32_t* __restrict table = neighbors.table();
-    const std::size_t stride = neighbors.stride();
+    const NeighborTable& table = neighbors.table();
+    const std::size_t n_blocks = table.blocks();
+    const std::uint32_t* __restrict counts = table.counts();
     const int* __restrict species = p.species.data();
     const typename Potential::Pair* __restrict params = params_.data();
     const int ns = n_species_;
@@ -73,36 +74,45 @@ class PairForce final : public ForceTerm<D> {
       alignas(64) double energy[kLanes] = {};
       alignas(64) double w[kSym][kLanes] = {};
       alignas(64) int si[kLanes] = {};
+      alignas(64) std::uint32_t count[kLanes] = {};
       for (std::size_t k = 0; k < kLanes; ++k) {
         for (int d = 0; d < D; ++d) xi[d][k] = k < lanes ? x[d][first + k] : 0.0;
         if constexpr (kMixed) si[k] = k < lanes ? species[first + k] * ns : 0;
+        count[k] = k < lanes ? counts[first + k] : 0;
       }
-      const std::uint32_t* __restrict rows = table + b * stride * kLanes;
-      const std::uint32_t length = neighbors.block_length(b);
-      for (std::uint32_t m = 0; m < length; ++m) {
-        const std::uint32_t* __restrict js = rows + m * kLanes;
+      // The same sweep over 16-bit offsets from the block's base or over 32-bit indices.
+      const auto sweep = [&](const auto* __restrict rows, std::uint32_t base,
+                             std::uint32_t length) {
+        for (std::uint32_t m = 0; m < length; ++m) {
+          const auto* __restrict js = rows + m * kLanes;
 #pragma omp simd
-        for (std::size_t k = 0; k < kLanes; ++k) {
-          const std::uint32_t j = js[k];
-          double dx[D], r2 = 0.0;
-          for (int d = 0; d < D; ++d) {
-            dx[d] = xi[d][k] - x[d][j];
-            r2 += dx[d] * dx[d];
-          }
-          const auto& pp = kMixed ? params[si[k] + species[j]] : params[0];
-          const bool inside = r2 < pp.rc2;
-          const PairTerm t = Potential::evaluate(r2, pp);
-          const double fr = inside ? t.force_over_r : 0.0;
-          for (int d = 0; d < D; ++d) fi[d][k] += fr * dx[d];
-          if constexpr (kTally) {
-            energy[k] += inside ? t.energy : 0.0;
-            int c = 0;
-            for (int a = 0; a < D; ++a) w[c++][k] += dx[a] * dx[a] * fr;
-            for (int a = 0; a < D; ++a)
-              for (int e = a + 1; e < D; ++e) w[c++][k] += dx[a] * dx[e] * fr;
+          for (std::size_t k = 0; k < kLanes; ++k) {
+            const std::uint32_t j = base + js[k];
+            double dx[D], r2 = 0.0;
+            for (int d = 0; d < D; ++d) {
+              dx[d] = xi[d][k] - x[d][j];
+              r2 += dx[d] * dx[d];
+            }
+            const auto& pp = kMixed ? params[si[k] + species[j]] : params[0];
+            const bool inside = (r2 < pp.rc2) & (m < count[k]);
+            const PairTerm t = Potential::evaluate(r2, pp);
+            const double fr = inside ? t.force_over_r : 0.0;
+            for (int d = 0; d < D; ++d) fi[d][k] += fr * dx[d];
+            if constexpr (kTally) {
+              energy[k] += inside ? t.energy : 0.0;
+              int c = 0;
+              for (int a = 0; a < D; ++a) w[c++][k] += dx[a] * dx[a] * fr;
+              for (int a = 0; a < D; ++a)
+                for (int e = a + 1; e < D; ++e) w[c++][k] += dx[a] * dx[e] * fr;
+            }
           }
         }
-      }
+      };
+      const RowBlock& block = table.block(b);
+      if (block.wide)
+        sweep(table.wide_rows(b), 0u, block.length);
+      else
+        sweep(table.compact_rows(b), block.base, block.length);
       for (std::size_t k = 0; k < lanes; ++k) {
         const std::size_t i = first + k;
         for (int d = 0; d < D; ++d) f[d][i] += fi[d][k];

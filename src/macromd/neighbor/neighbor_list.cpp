@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -12,6 +17,51 @@
 #include "macromd/core/instability_error.hpp"
 
 namespace macromd {
+namespace {
+
+// The candidates closer than sqrt(range2) to xi, but i itself, in candidate order, written to
+// `out` (room for cand.size() + 8 entries); returns how many. r^2 is summed over the axes in
+// order, as everywhere else, so that a pair is in or out the same on every path.
+template <int D>
+std::size_t select_within(const double* xi, std::uint32_t i, const std::vector<std::uint32_t>& cand,
+                          const std::array<std::vector<double>, D>& cx, double range2,
+                          std::uint32_t* __restrict out) {
+  const std::size_t n_cand = cand.size();
+  std::size_t k = 0, q = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  // Eight candidates at a time: distances, a mask of the near ones, and the compress
+  // instruction packing their indices into the row (in a register, then one store: the memory
+  // form of the compress is slow on AMD's Zen 4).
+  const __m512d limit = _mm512_set1_pd(range2);
+  const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
+  __m512d at[D];
+  for (int d = 0; d < D; ++d) at[d] = _mm512_set1_pd(xi[d]);
+  for (; q + 8 <= n_cand; q += 8) {
+    __m512d r2 = _mm512_setzero_pd();
+    for (int d = 0; d < D; ++d) {
+      const __m512d dx = _mm512_sub_pd(at[d], _mm512_loadu_pd(cx[d].data() + q));
+      r2 = _mm512_add_pd(r2, _mm512_mul_pd(dx, dx));
+    }
+    const __m256i js = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cand.data() + q));
+    const __mmask8 keep = _mm512_cmp_pd_mask(r2, limit, _CMP_LT_OQ) &
+                          static_cast<__mmask8>(~_mm256_cmpeq_epi32_mask(js, self));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + k), _mm256_maskz_compress_epi32(keep, js));
+    k += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(keep)));
+  }
+#endif
+  for (; q < n_cand; ++q) {
+    double r2 = 0.0;
+    for (int d = 0; d < D; ++d) {
+      const double dx = xi[d] - cx[d][q];
+      r2 += dx * dx;
+    }
+    out[k] = cand[q];
+    k += static_cast<std::size_t>(r2 < range2) & static_cast<std::size_t>(cand[q] != i);
+  }
+  return k;
+}
+
+}  // namespace
 
 template <int D>
 double NeighborList<D>::max_displacement2(const System<D>& system) const {
@@ -78,19 +128,12 @@ void NeighborList<D>::build(System<D>& system) {
   add_far_ghost(system);  // after binning: it is in no cell
 
   const std::size_t n = p.n_local();
-  count_.assign(n, 0);
-  block_length_.assign((n + kLanes - 1) / kLanes, 0);
-  if (stride_ == 0) stride_ = 16;
   exclusions_.build(system.bonds, std::span<const std::int64_t>(p.id.data(), n));
   exclusion_changes_at_build_ = system.exclusion_changes;
-  if (exclusions_.empty()) {
-    while (!fill<false>(system)) {
-    }
-  } else {
-    while (!fill<true>(system)) {
-    }
-  }
-  pad_rows();
+  if (exclusions_.empty())
+    fill<false>(system);
+  else
+    fill<true>(system);
   for (int d = 0; d < D; ++d) x_at_build_[d].assign(p.x[d].begin(), p.x[d].begin() + n);
   ++rebuilds_;
 }
@@ -99,7 +142,7 @@ template <int D>
 void NeighborList<D>::write_state(StateWriter& out) const {
   out.tag("neighbor list");
   out.put(rebuilds_);
-  out.put<std::uint64_t>(stride_);
+  out.put<std::uint64_t>(longest_row_);  // a hint only: restore() builds the rows again
   out.put(exclusion_changes_at_build_);
   for (int d = 0; d < D; ++d) out.put_vector(x_at_build_[d]);
 }
@@ -109,7 +152,7 @@ void NeighborList<D>::restore(StateReader& in, System<D>& system,
                               const std::function<void()>& make_ghosts) {
   in.expect("neighbor list");
   const auto rebuilds = in.get<std::int64_t>();
-  stride_ = in.get<std::uint64_t>();
+  in.get<std::uint64_t>();  // the longest row, which the build finds again
   const auto exclusion_changes_at_build = in.get<std::int64_t>();
   auto& p = system.particles;
   const std::size_t n = p.n_local();
@@ -129,123 +172,106 @@ void NeighborList<D>::restore(StateReader& in, System<D>& system,
 }
 
 template <int D>
-template <bool kExclude>
-bool NeighborList<D>::fill(const System<D>& system) {
-  const auto& p = system.particles;
-  const std::size_t n = p.n_local();
-  table_.resize(block_length_.size() * stride_ * kLanes);
-  const double range2 = (cutoff_ + skin_) * (cutoff_ + skin_);
-  const std::size_t n_cells = grid_.cell_count();
-  std::size_t longest = 0;
-#pragma omp parallel reduction(max : longest)
-  {
-    // Candidates of one cell: the particles of the 3^D cells around it, copied contiguously so
-    // that each owned particle of the cell scans them at unit stride.
-    std::vector<std::uint32_t> cand, selected;
-    std::array<std::vector<double>, D> cx;
-    std::vector<double> r2s;
-#pragma omp for schedule(dynamic, 64)
-    for (std::size_t c = 0; c < n_cells; ++c) {
-      const auto members = grid_.members(c);
-      if (members.empty() || members[0] >= n) continue;  // owned members come first
-      cand.clear();
-      for (auto& col : cx) col.clear();
-      const std::array<int, D> home = grid_.coords_of(c);
-      std::array<int, D> at;
-      for (int s = 0; s < (D == 2 ? 9 : 27); ++s) {
-        int rest = s;
-        bool inside = true;
-        for (int d = 0; d < D; ++d) {
-          at[d] = home[d] + rest % 3 - 1;
-          rest /= 3;
-          inside = inside && at[d] >= 0 && at[d] < grid_.cells_along(d);
-        }
-        if (!inside) continue;
-        for (const std::uint32_t j : grid_.members(grid_.index_of(at))) {
-          cand.push_back(j);
-          for (int d = 0; d < D; ++d) cx[d].push_back(p.x[d][j]);
-        }
-      }
-      const std::size_t n_cand = cand.size();
-      r2s.resize(n_cand);
-      selected.resize(n_cand);
-      for (const std::uint32_t i : members) {
-        if (i >= n) break;
-        double xi[D];
-        for (int d = 0; d < D; ++d) xi[d] = p.x[d][i];
-        // Distances first (a loop the compiler vectorises), then a branch-free compaction.
-        double* __restrict r2 = r2s.data();
-#pragma omp simd
-        for (std::size_t q = 0; q < n_cand; ++q) {
-          double sum = 0.0;
-          for (int d = 0; d < D; ++d) {
-            const double dx = xi[d] - cx[d][q];
-            sum += dx * dx;
-          }
-          r2[q] = sum;
-        }
-        std::size_t k = 0;
-        for (std::size_t q = 0; q < n_cand; ++q) {
-          selected[k] = cand[q];
-          k += static_cast<std::size_t>(r2[q] < range2) & static_cast<std::size_t>(cand[q] != i);
-        }
-        if constexpr (kExclude) {
-          // Drop the bonded partners (every copy: ghosts carry their source's id), in order.
-          const auto excluded = exclusions_.of(i);
-          if (!excluded.empty()) {
-            std::size_t kept = 0;
-            for (std::size_t m = 0; m < k; ++m) {
-              const std::int64_t id = p.id[selected[m]];
-              if (!std::binary_search(excluded.begin(), excluded.end(), id))
-                selected[kept++] = selected[m];
-            }
-            k = kept;
-          }
-        }
-        std::uint32_t* out = table_.data() + (i / kLanes) * stride_ * kLanes + i % kLanes;
-        const std::size_t kept = std::min(k, stride_);
-        for (std::size_t m = 0; m < kept; ++m) out[m * kLanes] = selected[m];
-        count_[i] = static_cast<std::uint32_t>(k);
-        longest = std::max(longest, k);
-      }
+void NeighborList<D>::gather_candidates(std::size_t cell, const Particles<D>& p,
+                                        std::vector<std::uint32_t>& cand,
+                                        std::array<std::vector<double>, D>& cx) const {
+  // The particles of the 3^D cells around `cell`, in stencil order and each cell's in index
+  // order, copied contiguously so that each owned particle of the cell scans them at unit
+  // stride. This order is the order of every row, hence of every force sum.
+  cand.clear();
+  for (auto& col : cx) col.clear();
+  const std::array<int, D> home = grid_.coords_of(cell);
+  std::array<int, D> at;
+  for (int s = 0; s < (D == 2 ? 9 : 27); ++s) {
+    int rest = s;
+    bool inside = true;
+    for (int d = 0; d < D; ++d) {
+      at[d] = home[d] + rest % 3 - 1;
+      rest /= 3;
+      inside = inside && at[d] >= 0 && at[d] < grid_.cells_along(d);
+    }
+    if (!inside) continue;
+    for (const std::uint32_t j : grid_.members(grid_.index_of(at))) {
+      cand.push_back(j);
+      for (int d = 0; d < D; ++d) cx[d].push_back(p.x[d][j]);
     }
   }
-  if (longest <= stride_) return true;
-  stride_ = longest + longest / 8 + 4;
-  return false;
 }
 
 template <int D>
-void NeighborList<D>::pad_rows() {
-  const std::size_t n = count_.size();
-  const std::size_t n_blocks = block_length_.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    std::uint32_t longest = 0;
-    for (std::size_t k = 0; k < kLanes; ++k) {
-      const std::size_t i = b * kLanes + k;
-      if (i < n) longest = std::max(longest, count_[i]);
-    }
-    block_length_[b] = longest;
-    for (std::size_t k = 0; k < kLanes; ++k) {
-      const std::size_t i = b * kLanes + k;
-      const std::uint32_t from = i < n ? count_[i] : 0;
-      for (std::uint32_t m = from; m < longest; ++m)
-        table_[(b * stride_ + m) * kLanes + k] = far_index_;
+template <bool kExclude>
+void NeighborList<D>::fill(const System<D>& system) {
+  const auto& p = system.particles;
+  const std::size_t n = p.n_local();
+  table_.reset(n);
+  const double range2 = (cutoff_ + skin_) * (cutoff_ + skin_);
+  const std::span<const std::uint32_t> cell_of = grid_.cell_index();
+  const std::size_t n_blocks = table_.blocks();
+  const std::size_t n_chunks = table_.chunks();
+  std::size_t longest = 0;
+#pragma omp parallel reduction(max : longest)
+  {
+    std::vector<std::uint32_t> cand;
+    std::array<std::vector<double>, D> cx;
+    std::array<std::vector<std::uint32_t>, kLanes> rows;
+    NeighborTable::ChunkBuilder builder;
+    // The cell whose candidates `cand` holds: the owned particles are sorted by cell, so
+    // consecutive particles mostly share it.
+    std::size_t gathered = std::numeric_limits<std::size_t>::max();
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t chunk = 0; chunk < n_chunks; ++chunk) {
+      builder.clear();
+      const std::size_t first_block = chunk * NeighborTable::kChunkBlocks;
+      const std::size_t last_block = std::min(n_blocks, first_block + NeighborTable::kChunkBlocks);
+      for (std::size_t b = first_block; b < last_block; ++b) {
+        const std::size_t lanes = std::min(kLanes, n - b * kLanes);
+        for (std::size_t lane = 0; lane < lanes; ++lane) {
+          const std::size_t i = b * kLanes + lane;
+          if (cell_of[i] != gathered) {
+            gathered = cell_of[i];
+            gather_candidates(gathered, p, cand, cx);
+          }
+          std::vector<std::uint32_t>& selected = rows[lane];
+          selected.resize(cand.size() + kLanes);  // room for a whole vector's store at the end
+          double xi[D];
+          for (int d = 0; d < D; ++d) xi[d] = p.x[d][i];
+          std::size_t k = select_within<D>(xi, static_cast<std::uint32_t>(i), cand, cx, range2,
+                                           selected.data());
+          if constexpr (kExclude) {
+            // Drop the bonded partners (every copy: ghosts carry their source's id), in order.
+            const auto excluded = exclusions_.of(i);
+            if (!excluded.empty()) {
+              std::size_t kept = 0;
+              for (std::size_t m = 0; m < k; ++m) {
+                const std::int64_t id = p.id[selected[m]];
+                if (!std::binary_search(excluded.begin(), excluded.end(), id))
+                  selected[kept++] = selected[m];
+              }
+              k = kept;
+            }
+          }
+          selected.resize(k);
+          longest = std::max(longest, k);
+        }
+        builder.add_block(table_, b, rows, lanes, far_index_);
+      }
+      builder.store(table_, chunk);
     }
   }
+  longest_row_ = longest;
 }
 
 template <int D>
 std::vector<std::uint32_t> NeighborList<D>::neighbors_of(std::size_t i) const {
-  std::vector<std::uint32_t> out(count_[i]);
+  std::vector<std::uint32_t> out(count(i));
   for (std::size_t m = 0; m < out.size(); ++m) out[m] = neighbor(i, m);
   return out;
 }
 
 template <int D>
 std::size_t NeighborList<D>::total_pairs() const {
-  return std::accumulate(count_.begin(), count_.end(), std::size_t{0});
+  const std::uint32_t* counts = table_.counts();
+  return std::accumulate(counts, counts + table_.size(), std::size_t{0});
 }
 
 template class NeighborList<2>;

@@ -7,11 +7,10 @@
 // makes results bitwise identical for any number of threads, and it needs no scatter of forces
 // to j. The price is that each pair is evaluated twice (see docs/performance.md).
 //
-// Layout: owned particles are taken in blocks of kLanes consecutive indices, and the m-th
-// neighbour of lane k of block b is at table[(b * stride + m) * kLanes + k]. A force loop then
-// handles kLanes particles per SIMD vector, lane k reading particle k's m-th neighbour. Rows
-// shorter than their block's longest are padded with a far-away ghost (far_index()), whose
-// distance fails every cutoff test, so the loop needs no per-lane length mask.
+// Layout: the rows are a NeighborTable (neighbor/neighbor_table.hpp): blocks of kLanes
+// consecutive owned particles, lane k of a block holding particle k's row, each block as long as
+// its longest row, its entries 16-bit offsets from the block's base index where its partners
+// allow. Rows shorter than their block's are padded with entries a loop masks by count().
 //
 // The list must be rebuilt when any particle has moved more than skin/2 since the last build
 // (so no pair can have come from beyond cutoff + skin into the cutoff); stale() says so. A
@@ -31,10 +30,9 @@
 #include "macromd/core/system.hpp"
 #include "macromd/domain/cell_grid.hpp"
 #include "macromd/neighbor/exclusions.hpp"
+#include "macromd/neighbor/neighbor_table.hpp"
 
 namespace macromd {
-
-inline constexpr std::size_t kLanes = 8;
 
 template <int D>
 class NeighborList {
@@ -65,40 +63,55 @@ class NeighborList {
   void restore(StateReader& in, System<D>& system, const std::function<void()>& make_ghosts);
 
   // Number of neighbours of owned particle i, and the m-th of them.
-  [[nodiscard]] std::uint32_t count(std::size_t i) const { return count_[i]; }
+  [[nodiscard]] std::uint32_t count(std::size_t i) const { return table_.count(i); }
   [[nodiscard]] std::uint32_t neighbor(std::size_t i, std::size_t m) const {
-    return table_[((i / kLanes) * stride_ + m) * kLanes + i % kLanes];
+    return table_.neighbor(i, m);
   }
   [[nodiscard]] std::vector<std::uint32_t> neighbors_of(std::size_t i) const;
   [[nodiscard]] std::size_t total_pairs() const;
+  // The longest row of the last build.
+  [[nodiscard]] std::size_t longest_row() const { return longest_row_; }
 
-  // The raw table for force loops (see the layout above).
-  [[nodiscard]] const std::uint32_t* table() const { return table_.data(); }
-  [[nodiscard]] std::size_t stride() const { return stride_; }
-  [[nodiscard]] std::size_t blocks() const { return block_length_.size(); }
-  [[nodiscard]] std::uint32_t block_length(std::size_t b) const { return block_length_[b]; }
+  // The rows for force loops (see the layout above).
+  [[nodiscard]] const NeighborTable& table() const { return table_; }
+  [[nodiscard]] std::size_t blocks() const { return table_.blocks(); }
+  // The ghost far outside the box that wide rows are padded with.
   [[nodiscard]] std::uint32_t far_index() const { return far_index_; }
+  // Bytes held between builds: the table, the positions at the last build, the cell grid.
+  [[nodiscard]] std::size_t bytes() const {
+    return table_.bytes() + positions_at_build_bytes() + grid_bytes();
+  }
+  [[nodiscard]] std::size_t positions_at_build_bytes() const {
+    return D * x_at_build_[0].capacity() * sizeof(double);
+  }
+  [[nodiscard]] std::size_t grid_bytes() const { return grid_.bytes(); }
+  // The cell grid, which the list needs only inside build(): between builds others may bin
+  // into it (the domain's sort, Domain::share_grid).
+  [[nodiscard]] CellGrid<D>& cell_grid() { return grid_; }
+  // The owned particles' positions at the last build (in their order then, which stays theirs
+  // until the next build).
+  [[nodiscard]] const std::array<std::vector<double>, D>& positions_at_build() const {
+    return x_at_build_;
+  }
 
  private:
   [[nodiscard]] double max_displacement2(const System<D>& system) const;
   void require_no_missed_pairs(const System<D>& system) const;
   void add_far_ghost(System<D>& system);
+  void gather_candidates(std::size_t cell, const Particles<D>& p, std::vector<std::uint32_t>& cand,
+                         std::array<std::vector<double>, D>& cx) const;
   // Fills the table, leaving out excluded pairs when kExclude (a run with bonds that exclude
-  // their pair: runs without keep the plain loop); returns false (and raises stride_) if a row
-  // overflowed.
+  // their pair: runs without keep the plain loop).
   template <bool kExclude>
-  bool fill(const System<D>& system);
-  void pad_rows();
+  void fill(const System<D>& system);
 
   double cutoff_ = 0.0;
   double skin_ = 0.3;
   std::int64_t rebuilds_ = 0;
   CellGrid<D> grid_;
-  std::size_t stride_ = 0;
+  std::size_t longest_row_ = 0;
   std::uint32_t far_index_ = 0;
-  std::vector<std::uint32_t> table_;
-  std::vector<std::uint32_t> count_;
-  std::vector<std::uint32_t> block_length_;
+  NeighborTable table_;
   std::array<std::vector<double>, D> x_at_build_;
   Exclusions exclusions_;
   std::int64_t exclusion_changes_at_build_ = 0;
