@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
 
@@ -50,12 +51,17 @@ std::set<std::pair<std::int64_t, int>> brute_partners(const System<2>& s, std::s
   return out;
 }
 
+// The listed partners of owned particle i, as (id, image along y of the ghost against its
+// source, the owned particle of the same id).
 std::set<std::pair<std::int64_t, int>> listed(const System<2>& s, const NeighborList<2>& list,
                                               std::size_t i) {
   std::set<std::pair<std::int64_t, int>> out;
   const auto& p = s.particles;
+  std::map<std::int64_t, std::size_t> owned;
+  for (std::size_t k = 0; k < p.n_local(); ++k) owned[p.id[k]] = k;
   for (const std::uint32_t j : list.neighbors_of(i)) {
-    const int image = static_cast<int>(std::lround((p.x[1][j] - p.x[1][i]) / s.box.length(1)));
+    const double shift = p.x[1][j] - p.x[1][owned.at(p.id[j])];
+    const int image = static_cast<int>(std::lround(shift / s.box.length(1)));
     EXPECT_TRUE(out.insert({p.id[j], image}).second) << "partner listed twice";
   }
   return out;
@@ -102,9 +108,10 @@ TEST(NeighborTable, CompactBlocksInAnOrdinaryLiquidAndSizeFollowsThePairs) {
 }
 
 TEST(NeighborTable, NeighborReadsCompactAndWideEntries) {
-  // Blocks beside the periodic faces are wide, the others compact: both kinds read back the
-  // same through the table's raw rows as through neighbor().
-  System<2> s = lattice_liquid(60.0, 60.0, true, 3);
+  // 72000 particles: the ghosts come more than 65536 indices after the blocks beside the lower
+  // periodic face, which are wide; the others are compact. Both kinds read back the same
+  // through the table's raw rows as through neighbor().
+  System<2> s = lattice_liquid(300.0, 300.0, true, 3);
   NeighborList<2> list(2.5, 0.3);
   testing::rebuild(s, list);
   const NeighborTable& table = list.table();

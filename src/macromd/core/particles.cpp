@@ -177,22 +177,6 @@ void Particles<D>::read_state(StateReader& in) {
 }
 
 template <int D>
-void Particles<D>::shrink_to_fit() {
-  const auto shrink = [](auto& column) { column.shrink_to_fit(); };
-  for (int d = 0; d < D; ++d) {
-    shrink(x[d]);
-    shrink(v[d]);
-    shrink(f[d]);
-    shrink(image[d]);
-  }
-  shrink(species);
-  shrink(id);
-  shrink(group);
-  shrink(pe);
-  for (auto& c : virial) shrink(c);
-}
-
-template <int D>
 void Particles<D>::new_layout() {
   layout_epoch_ = last_epoch.fetch_add(1, std::memory_order_relaxed) + 1;
 }

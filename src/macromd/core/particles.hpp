@@ -87,9 +87,6 @@ class Particles {
 
   // Sizes the force and tally columns to the owned particles.
   void resize_owned_columns();
-  // Frees the room the columns have beyond their size (appending one particle at a time leaves
-  // up to as much again): the engine calls it once, before its first neighbour build.
-  void shrink_to_fit();
 
   // The owned particles in their order, with positions, half-step velocities and forces: what
   // a checkpoint keeps. read_state replaces every particle (ghosts are dropped) and starts a

@@ -24,6 +24,24 @@ bool velocities_finite(const System<D>& system) {
   return true;
 }
 
+// Frees the room the particle columns have beyond their size: appending one particle at a time
+// leaves up to as much again, for the whole run.
+template <int D>
+void shrink_columns(Particles<D>& p) {
+  const auto shrink = [](auto& columns) {
+    for (auto& c : columns) c.shrink_to_fit();
+  };
+  shrink(p.x);
+  shrink(p.v);
+  shrink(p.f);
+  shrink(p.image);
+  shrink(p.virial);
+  p.species.shrink_to_fit();
+  p.id.shrink_to_fit();
+  p.group.shrink_to_fit();
+  p.pe.shrink_to_fit();
+}
+
 }  // namespace
 
 template <int D>
@@ -307,7 +325,7 @@ void Simulation<D>::prepare() {
   validate_setup(system_, settings_);
   if (grid_) keep_owned(system_.particles, *grid_);
   integrator_.set_clock_origin(system_.step, system_.time);
-  system_.particles.shrink_to_fit();  // the builders appended one particle at a time
+  shrink_columns(system_.particles);  // the builders appended one particle at a time
   rebuild_neighbors();
   if (comm_)
     validate_start_distances_on_all_ranks();
