@@ -67,60 +67,75 @@ class PairForce final : public ForceTerm<D> {
 
 #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < n_blocks; ++b) {
-      const std::size_t first = b * kLanes;
-      const std::size_t lanes = std::min(kLanes, n - first);
-      alignas(64) double xi[D][kLanes];
-      alignas(64) double fi[D][kLanes] = {};
-      alignas(64) double energy[kLanes] = {};
-      alignas(64) double w[kSym][kLanes] = {};
-      alignas(64) int si[kLanes] = {};
-      alignas(64) std::uint32_t count[kLanes] = {};
-      for (std::size_t k = 0; k < kLanes; ++k) {
-        for (int d = 0; d < D; ++d) xi[d][k] = k < lanes ? x[d][first + k] : 0.0;
-        if constexpr (kMixed) si[k] = k < lanes ? species[first + k] * ns : 0;
-        count[k] = k < lanes ? counts[first + k] : 0;
-      }
-      // The same sweep over 16-bit offsets from the block's base or over 32-bit indices.
-      const auto sweep = [&](const auto* __restrict rows, std::uint32_t base,
-                             std::uint32_t length) {
-        for (std::uint32_t m = 0; m < length; ++m) {
-          const auto* __restrict js = rows + m * kLanes;
-#pragma omp simd
-          for (std::size_t k = 0; k < kLanes; ++k) {
-            const std::uint32_t j = base + js[k];
-            double dx[D], r2 = 0.0;
-            for (int d = 0; d < D; ++d) {
-              dx[d] = xi[d][k] - x[d][j];
-              r2 += dx[d] * dx[d];
-            }
-            const auto& pp = kMixed ? params[si[k] + species[j]] : params[0];
-            const bool inside = (r2 < pp.rc2) & (m < count[k]);
-            const PairTerm t = Potential::evaluate(r2, pp);
-            const double fr = inside ? t.force_over_r : 0.0;
-            for (int d = 0; d < D; ++d) fi[d][k] += fr * dx[d];
-            if constexpr (kTally) {
-              energy[k] += inside ? t.energy : 0.0;
-              int c = 0;
-              for (int a = 0; a < D; ++a) w[c++][k] += dx[a] * dx[a] * fr;
-              for (int a = 0; a < D; ++a)
-                for (int e = a + 1; e < D; ++e) w[c++][k] += dx[a] * dx[e] * fr;
-            }
-          }
-        }
-      };
       const RowBlock& block = table.block(b);
       if (block.wide)
-        sweep(table.wide_rows(b), 0u, block.length);
+        block_sum<kTally, kMixed>(b, table.wide_rows(b), 0u, block.length, n, counts, species,
+                                  params, ns, x, f, pe, vir);
       else
-        sweep(table.compact_rows(b), block.base, block.length);
-      for (std::size_t k = 0; k < lanes; ++k) {
-        const std::size_t i = first + k;
-        for (int d = 0; d < D; ++d) f[d][i] += fi[d][k];
-        if constexpr (kTally) {
-          // Each pair appears in both partners' rows: half of its energy and virial to each.
-          pe[i] += 0.5 * energy[k];
-          for (int c = 0; c < kSym; ++c) vir[c][i] += 0.5 * w[c][k];
+        block_sum<kTally, kMixed>(b, table.compact_rows(b), block.base, block.length, n, counts,
+                                  species, params, ns, x, f, pe, vir);
+    }
+  }
+
+  // One block: its rows are 16-bit offsets from `base` or 32-bit indices (Index), the same sum.
+  template <bool kTally, bool kMixed, typename Index>
+  static void block_sum(std::size_t b, const Index* __restrict rows, std::uint32_t base,
+                        std::uint32_t length, std::size_t n, const std::uint32_t* __restrict counts,
+                        const int* __restrict species,
+                        const typename Potential::Pair* __restrict params, int ns,
+                        std::array<const double*, D> x, std::array<double*, D> f,
+                        double* __restrict pe, std::array<double*, kSymComponents<D>> vir) {
+    constexpr int kSym = kSymComponents<D>;
+    const std::size_t first = b * kLanes;
+    const std::size_t lanes = std::min(kLanes, n - first);
+    alignas(64) double xi[D][kLanes];
+    alignas(64) double fi[D][kLanes] = {};
+    alignas(64) double energy[kLanes] = {};
+    alignas(64) double w[kSym][kLanes] = {};
+    alignas(64) int si[kLanes] = {};
+    alignas(
+        64) double count[kLanes] = {};  // as doubles: the lane mask stays in the doubles' vectors
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      for (int d = 0; d < D; ++d) xi[d][k] = k < lanes ? x[d][first + k] : 0.0;
+      if constexpr (kMixed) si[k] = k < lanes ? species[first + k] * ns : 0;
+      count[k] = k < lanes ? static_cast<double>(counts[first + k]) : 0.0;
+    }
+    for (std::uint32_t m = 0; m < length; ++m) {
+      // The row's indices widened first, so that the vectorised loop sees 32-bit indices only.
+      const Index* __restrict js = rows + m * kLanes;
+      alignas(32) std::uint32_t jm[kLanes];
+#pragma omp simd aligned(jm : 32)
+      for (std::size_t k = 0; k < kLanes; ++k) jm[k] = base + js[k];
+      const double mm = static_cast<double>(m);
+#pragma omp simd
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        const std::uint32_t j = jm[k];
+        double dx[D], r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+          dx[d] = xi[d][k] - x[d][j];
+          r2 += dx[d] * dx[d];
         }
+        const auto& pp = kMixed ? params[si[k] + species[j]] : params[0];
+        const bool inside = (r2 < pp.rc2) & (mm < count[k]);
+        const PairTerm t = Potential::evaluate(r2, pp);
+        const double fr = inside ? t.force_over_r : 0.0;
+        for (int d = 0; d < D; ++d) fi[d][k] += fr * dx[d];
+        if constexpr (kTally) {
+          energy[k] += inside ? t.energy : 0.0;
+          int c = 0;
+          for (int a = 0; a < D; ++a) w[c++][k] += dx[a] * dx[a] * fr;
+          for (int a = 0; a < D; ++a)
+            for (int e = a + 1; e < D; ++e) w[c++][k] += dx[a] * dx[e] * fr;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < lanes; ++k) {
+      const std::size_t i = first + k;
+      for (int d = 0; d < D; ++d) f[d][i] += fi[d][k];
+      if constexpr (kTally) {
+        // Each pair appears in both partners' rows: half of its energy and virial to each.
+        pe[i] += 0.5 * energy[k];
+        for (int c = 0; c < kSym; ++c) vir[c][i] += 0.5 * w[c][k];
       }
     }
   }
