@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,7 @@ region right block 8 INF INF INF INF INF
 set region right type 2
 group low id 1:40
 set group low type 3
+set atom 200*210 type 3
 mass 1 1.0
 mass 2 2.0
 mass 3 0.5
@@ -170,14 +172,79 @@ run 200
 write_dump all custom final.dump id x y z ix iy modify sort id format float %.17g
 )";
 
+// 3D: an fcc crystal made by create_atoms box, its types changed in order (set type, then set
+// region with a region in box units, then set atom), masses by `mass *` then one type, two
+// halves driven into each other, a pinned set of atoms taken out of the mobile group by
+// subtract, pair_style hybrid with zero between the two kinds and pair_coeff ranges (1*2 3, then
+// 2 3 over it), two run commands, a dump, and variables of every translated kind (index
+// overridden by -var, string as $s, equal). The atoms pinned by set atom 1*30 are LAMMPS's
+// creation order's first 30.
+constexpr const char* kCrystal3d = R"(variable steps index 30
+variable s string fcc
+variable rho equal 0.9
+variable n index 50
+units lj
+dimension 3
+boundary p p p
+atom_style atomic
+lattice $s ${rho}
+region box block 0 4 0 4 0 4
+create_box 3 box
+create_atoms 1 box
+set type 1 type 2
+region left block INF 3.1 INF INF INF INF units box
+set region left type 1
+set atom 1*30 type 3
+mass * 1.0
+mass 2 1.5
+pair_style hybrid lj/cut 2.5 zero 2.5
+pair_coeff 1 1 lj/cut 1.0 1.0
+pair_coeff 2 2 lj/cut 0.8 1.05 2.2
+pair_coeff 1 2 zero
+pair_coeff 3 3 lj/cut 1.0 1.0
+pair_coeff 1*2 3 lj/cut 1.2 1.0
+pair_coeff 2 3 lj/cut 0.9 1.02
+pair_modify shift yes
+neighbor 0.3 bin
+neigh_modify delay 0 every 1 check yes
+group left region left
+group pinned type 3
+group lmob subtract left pinned
+group rmob subtract all left pinned
+group mobile subtract all pinned
+velocity lmob set 0.6 0.1 0 units box
+velocity rmob set -0.6 0 0.2 units box
+fix 1 mobile nve
+fix 2 pinned setforce 0 0 0
+timestep 0.004
+thermo 1
+thermo_style custom step temp press pe ke
+thermo_modify norm yes format float %.17g
+dump d1 all custom 25 traj.dump id type x y z
+dump_modify d1 sort id format float %.17g
+run ${steps}
+run $n
+write_dump all custom final.dump id x y z modify sort id format float %.17g
+)";
+
 // Runs `run.in` in `dir` with lmp and, translated, with macromd; compares every step and the
-// final positions by id.
-void expect_agreement(const fs::path& dir, std::size_t steps, std::size_t atoms) {
-  ASSERT_TRUE(run_lmp(dir, "run.in", "run.log"))
+// final positions by id. `variables` (NAME=VALUE) go to lmp as -var and to from-lammps as --var.
+void expect_agreement(const fs::path& dir, std::size_t steps, std::size_t atoms,
+                      const std::vector<std::string>& variables = {}) {
+  std::string lmp_vars, our_vars;
+  for (const std::string& v : variables) {
+    const std::size_t eq = v.find('=');
+    lmp_vars += fmt::format(" -var {} {}", v.substr(0, eq), v.substr(eq + 1));
+    our_vars += " --var " + v;
+  }
+  ASSERT_EQ(shell(fmt::format("cd {} && lmp -in run.in{} -log run.log -screen none > run.log.out "
+                              "2>&1",
+                              dir.string(), lmp_vars)),
+            0)
       << "lmp failed or is missing (install the Debian package lammps): "
       << read_text(dir / "run.log.out");
-  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps run.in --out run.toml 2> translate.err",
-                              dir.string(), MACROMD_BINARY)),
+  ASSERT_EQ(shell(fmt::format("cd {} && {} from-lammps run.in{} --out run.toml 2> translate.err",
+                              dir.string(), MACROMD_BINARY, our_vars)),
             0)
       << read_text(dir / "translate.err");
   ASSERT_EQ(shell(fmt::format("cd {} && OMP_NUM_THREADS=1 {} run --quiet run.toml --out out > "
@@ -203,7 +270,7 @@ void expect_agreement(const fs::path& dir, std::size_t steps, std::size_t atoms)
   const auto theirs = dump_by_id(dir / "final.dump");
   const auto mine = dump_by_id(dir / "out" / "final.dump");
   EXPECT_EQ(theirs.size(), atoms);
-  const double worst = worst_distance(theirs, mine);
+  const double worst = worst_distance(theirs, mine, periodic_lengths(dir / "final.dump"));
   std::cout << fmt::format("final positions by id: largest distance {:.3g}\n", worst);
   EXPECT_LE(worst, 1e-7);
 }
@@ -216,6 +283,37 @@ TEST(FromLammpsInputs, MixtureBetweenLjWallsWithHybridPairStyleMatchesLammps) {
   const std::string scenario = read_text(dir / "run.toml");
   for (const char* potential : {"potential = \"mie\"", "potential = \"morse\"", "kind = \"lj93\""})
     EXPECT_NE(scenario.find(potential), std::string::npos) << potential;
+  fs::remove_all(dir);
+}
+
+// The same mixture between the other walls that have a LAMMPS fix (force/wall_kinds.hpp): a
+// 12/6 floor and a harmonic ceiling, whose cutoff 3.0 reaches the top rows (2.2 below it).
+TEST(FromLammpsInputs, MixtureBetweenLj126AndHarmonicWallsMatchesLammps) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_other_walls");
+  std::string input = kMixture;
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"fix 2 all wall/lj93 ylo EDGE 1.0 1.0 2.5",
+                                            "fix 2 all wall/lj126 ylo EDGE 1.0 1.0 2.5"},
+        {"fix 3 all wall/lj93 yhi EDGE 1.5 1.0 2.5",
+         "fix 3 all wall/harmonic yhi EDGE 3.0 1.0 3.0"}}) {
+    const std::size_t at = input.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    input.replace(at, from.size(), to);
+  }
+  std::ofstream(dir / "run.in") << input;
+  std::ofstream(dir / "pairs.in") << kMixturePairs;
+  expect_agreement(dir, 100, 240);
+  const std::string scenario = read_text(dir / "run.toml");
+  for (const char* kind : {"kind = \"lj126\"", "kind = \"harmonic\""})
+    EXPECT_NE(scenario.find(kind), std::string::npos) << kind;
+  // Both walls pushed on the fluid, so the agreement above covers their laws.
+  const Columns ours = read_csv(dir / "out" / "thermo.csv");
+  for (const char* column : {"wall.2_ylo.force_y", "wall.3_yhi.force_y"}) {
+    ASSERT_TRUE(ours.contains(column)) << column;
+    const auto& force = ours.at(column);
+    EXPECT_TRUE(std::any_of(force.begin(), force.end(), [](double f) { return f != 0.0; }))
+        << column << " is zero at every step";
+  }
   fs::remove_all(dir);
 }
 
@@ -235,6 +333,43 @@ TEST(FromLammpsInputs, BondedSheetWithGravityDragAndPinnedRowMatchesLammps) {
   EXPECT_NE(read_text(dir / "run.toml").find("bond_types = { \"1\" = { stiffness = 100.0"),
             std::string::npos)
       << "bond_coeff 1 50.0 1.0 is k = 2 K = 100";
+  fs::remove_all(dir);
+}
+
+TEST(FromLammpsInputs, Crystal3dWithSetOrderSubtractZeroPairsTwoRunsAndVariablesMatchesLammps) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_3d");
+  std::ofstream(dir / "run.in") << kCrystal3d;
+  // -var steps 50 wins over the script's index 30: two runs of 50.
+  expect_agreement(dir, 100, 256, {"steps=50"});
+  const std::string scenario = read_text(dir / "run.toml");
+  EXPECT_NE(scenario.find("dimension = 3"), std::string::npos);
+  EXPECT_NE(scenario.find("potential = \"none\""), std::string::npos) << "pair_coeff 1 2 zero";
+  EXPECT_NE(scenario.find("steps = 50\n"), std::string::npos);
+  // The dump every 25 steps: its last frame (step 100) against LAMMPS's, by id.
+  const double worst =
+      worst_distance(dump_by_id(dir / "traj.dump"), dump_by_id(dir / "out/traj.dump"),
+                     periodic_lengths(dir / "traj.dump"));
+  std::cout << fmt::format("dump every 25, last frame by id: largest distance {:.3g}\n", worst);
+  EXPECT_LE(worst, 1e-7);
+  // The pinned atoms are ids 1-30 (set atom 1*30).
+  EXPECT_NE(scenario.find("ids = [[1, 30]]"), std::string::npos) << scenario;
+  fs::remove_all(dir);
+}
+
+TEST(FromLammpsInputs, BondCoeffOfTheScriptWinsOverTheDataFilesBondCoeffs) {
+  const fs::path dir = fresh_dir("macromd_from_lammps_bond_coeff");
+  std::ofstream(dir / "setup.in") << kSheetSetup;
+  ASSERT_TRUE(run_lmp(dir, "setup.in", "setup.log")) << read_text(dir / "setup.log.out");
+  // The data file says K = 50, r0 = 1.0; the run script changes them after read_data.
+  std::string script = kSheetRun;
+  const std::string read = "read_data sheet.data\n";
+  script.replace(script.find(read), read.size(), read + "bond_coeff 1 40.0 0.98\n");
+  std::ofstream(dir / "run.in") << script;
+  expect_agreement(dir, 200, 132);
+  EXPECT_NE(read_text(dir / "run.toml")
+                .find("bond_types = { \"1\" = { stiffness = 80.0, rest_length = 0.98 }"),
+            std::string::npos)
+      << "bond_coeff 1 40.0 0.98 is k = 2 K = 80, r0 = 0.98: " << read_text(dir / "run.toml");
   fs::remove_all(dir);
 }
 

@@ -1,6 +1,7 @@
 #include "macromd/app/lammps_input.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -13,6 +14,7 @@
 
 #include "macromd/app/lammps_lattice.hpp"
 #include "macromd/core/error.hpp"
+#include "macromd/force/wall_kinds.hpp"
 #include "macromd/io/lammps_data.hpp"
 #include "macromd/scenario/toml_text.hpp"
 
@@ -56,6 +58,24 @@ struct Command {
     const double v = number(k);
     if (v != std::floor(v)) fail(k, fmt::format("expected an integer, got '{}'", words[k].text));
     return static_cast<std::int64_t>(v);
+  }
+  // A LAMMPS range of types or ids (utils::bounds): N, *, *N, N* or M*N, within 1..`largest`.
+  [[nodiscard]] std::pair<std::int64_t, std::int64_t> bounds(std::size_t k, std::int64_t largest,
+                                                             const char* what) const {
+    need(k + 1, name() + " ...");
+    const std::string& w = words[k].text;
+    const std::size_t star = w.find('*');
+    const auto part = [&](const std::string& text, std::int64_t empty) -> std::int64_t {
+      if (text.empty()) return empty;
+      if (text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
+        fail(k, fmt::format("expected N, *, *N, N* or M*N, got '{}'", w));
+      return std::stoll(text);
+    };
+    const std::int64_t lo = part(star == std::string::npos ? w : w.substr(0, star), 1);
+    const std::int64_t hi = star == std::string::npos ? lo : part(w.substr(star + 1), largest);
+    if (w.empty() || lo < 1 || hi > largest || lo > hi)
+      fail(k, fmt::format("{} {} is outside 1..{}", what, w, largest));
+    return {lo, hi};
   }
 };
 
@@ -275,11 +295,8 @@ class Translator {
     } else if (n == "mass") {
       need_data(c);
       c.need(3, "mass TYPE MASS");
-      const bool every = c.words[1].text == "*";
-      const int t = every ? 0 : static_cast<int>(c.integer(1));
-      if (!every && (t < 1 || t > data_->n_types))
-        c.fail(1, fmt::format("type {} is outside 1..{}", t, data_->n_types));
-      for (int u = every ? 1 : t; u <= (every ? data_->n_types : t); ++u) masses_[u] = c.number(2);
+      const auto [lo, hi] = c.bounds(1, data_->n_types, "type");
+      for (auto u = lo; u <= hi; ++u) masses_[static_cast<int>(u)] = c.number(2);
     } else if (n == "group") {
       group(c);
     } else if (n == "pair_style") {
@@ -303,7 +320,7 @@ class Translator {
     } else if (n == "fix") {
       fix(c);
     } else if (n == "fix_modify") {
-      // energy/virial of walls: macromd always counts them (docs/file-formats.md).
+      fix_modify(c);
     } else if (n == "velocity") {
       velocity(c);
     } else if (n == "thermo") {
@@ -329,6 +346,22 @@ class Translator {
       c.need(6, "dump ID all atom|custom N FILE ...");
       if (c.words[2].text != "all") c.fail(2, "only dumps of group all are translated");
       dumps_.push_back({c.integer(4), fs::path(c.words[5].text).filename().string()});
+      dump_ids_.insert(c.words[1].text);
+    } else if (n == "dump_modify") {
+      // Only how LAMMPS writes the lines (sort order, number format): macromd's dumps are sorted
+      // by id and written with every digit. Keywords that change what is dumped are refused.
+      c.need(4, "dump_modify ID sort id | format ...");
+      if (!dump_ids_.contains(c.words[1].text))
+        c.fail(1, fmt::format("no dump '{}' before this dump_modify", c.words[1].text));
+      for (std::size_t k = 2; k < c.words.size(); ++k) {
+        const std::string& key = c.words[k].text;
+        if (key == "format") break;  // the rest of the line is the format
+        if (key != "sort")
+          c.fail(k, fmt::format("dump_modify {} is not translated", key),
+                 "only 'sort' and 'format' (how lines are written) are");
+        c.need(k + 2, "dump_modify ID sort id");
+        ++k;
+      }
     } else if (n == "write_dump") {
       c.need(4, "write_dump all atom|custom FILE ...");
       final_dumps_.push_back(fs::path(c.words[3].text).filename().string());
@@ -416,6 +449,7 @@ class Translator {
     data.mass_lines.assign(static_cast<std::size_t>(data.n_types), 0);
     data.atom_style = atom_style_ == "bond" ? "molecular" : atom_style_;
     data_ = std::move(data);
+    data_at_ = c.at(0);
     created_ = true;
     groups_["all"] = {};
   }
@@ -473,15 +507,13 @@ class Translator {
       for (const LammpsAtom& a : data_->atoms)
         if (block.contains(a.x)) who.insert(a.id);
     } else if (style == "atom" || style == "type") {
-      const std::string& w = c.words[2].text;
-      const std::size_t colon = w.find(':');
-      std::int64_t lo = 0, hi = 0;
-      try {
-        lo = std::stoll(w.substr(0, colon));
-        hi = colon == std::string::npos ? lo : std::stoll(w.substr(colon + 1));
-      } catch (const std::exception&) {
-        c.fail(2, fmt::format("expected I or I:J, got '{}'", w));
+      // LAMMPS's set takes ranges with '*' (1*30), not group's ':'.
+      std::int64_t largest = data_->n_types;
+      if (style == "atom") {
+        largest = 0;
+        for (const LammpsAtom& a : data_->atoms) largest = std::max(largest, a.id);
       }
+      const auto [lo, hi] = c.bounds(2, largest, style == "type" ? "type" : "atom id");
       for (const LammpsAtom& a : data_->atoms) {
         const std::int64_t key = style == "type" ? a.type : a.id;
         if (key >= lo && key <= hi) who.insert(a.id);
@@ -498,6 +530,7 @@ class Translator {
   void pair_style(const Command& c) {
     c.need(2, "pair_style STYLE CUTOFF");
     substyle_cutoffs_.clear();
+    pair_style_at_ = c.at(0);
     hybrid_ = c.words[1].text == "hybrid";
     if (c.words[1].text == "hybrid/overlay")
       c.fail(1, "pair_style hybrid/overlay is not translated: macromd has one potential per pair",
@@ -522,6 +555,7 @@ class Translator {
     if (path.is_relative()) path = fs::path(c.file).parent_path() / path;
     data_path_ = fs::absolute(path).lexically_normal();
     data_ = read_lammps_data(data_path_.string());
+    data_at_ = c.at(0);
     for (int t = 1; t <= data_->n_types; ++t)
       if (data_->masses[static_cast<std::size_t>(t - 1)] > 0)
         masses_[t] = data_->masses[static_cast<std::size_t>(t - 1)];
@@ -577,11 +611,8 @@ class Translator {
     if (substyle_cutoffs_.empty()) c.fail(0, "pair_coeff before pair_style");
     c.need(3, "pair_coeff I J ...");
     const auto types = [&](std::size_t k) {
-      if (c.words[k].text == "*") return std::pair<int, int>{1, data_->n_types};
-      const int t = static_cast<int>(c.integer(k));
-      if (t < 1 || t > data_->n_types)
-        c.fail(k, fmt::format("type {} is outside 1..{}", t, data_->n_types));
-      return std::pair<int, int>{t, t};
+      const auto [lo, hi] = c.bounds(k, data_->n_types, "type");
+      return std::pair<int, int>{static_cast<int>(lo), static_cast<int>(hi)};
     };
     const auto [i0, i1] = types(1);
     const auto [j0, j1] = types(2);
@@ -605,8 +636,14 @@ class Translator {
       p.cutoff = c.number(k + n);
     }
     if (c.words.size() > k + n + 1) c.fail(k + n + 1, "too many pair_coeff arguments");
+    // As LAMMPS's Pair::coeff: the pairs i <= j of the two ranges (pair_coeff * 2 sets 1-2 and
+    // 2-2, not 2-3); a single I > J is the pair J I (newer LAMMPS reorders it; 2021's refuses).
+    if (i0 == i1 && j0 == j1) {
+      coeffs_[{std::min(i0, j0), std::max(i0, j0)}] = p;
+      return;
+    }
     for (int i = i0; i <= i1; ++i)
-      for (int j = j0; j <= j1; ++j) coeffs_[{std::min(i, j), std::max(i, j)}] = p;
+      for (int j = std::max(j0, i); j <= j1; ++j) coeffs_[{i, j}] = p;
   }
 
   void fix(const Command& c) {
@@ -614,12 +651,32 @@ class Translator {
     need_data(c);
     (void)group_named(c, 2);
     const std::string& style = c.words[3].text;
-    static const std::set<std::string> known = {"nve",       "setforce",  "move",
-                                                "gravity",   "viscous",   "wall/reflect",
-                                                "wall/lj93", "enforce2d", "langevin"};
-    if (!known.contains(style))
+    static const std::set<std::string> known = {"nve",     "setforce",     "move",      "gravity",
+                                                "viscous", "wall/reflect", "enforce2d", "langevin"};
+    if (!known.contains(style) && wall_kind_of_lammps_fix(style) == nullptr)
       c.fail(3, fmt::format("fix {} is not translated by macromd from-lammps", style));
     fixes_.push_back({c, c.words[2].text});
+  }
+
+  // fix_modify ID energy yes|no virial yes|no: macromd always counts the energy of its walls and
+  // gravity in potential_energy and the walls' virial in pressure; the choices are kept so that a
+  // fix whose energy or virial LAMMPS leaves out (its default) is warned about.
+  void fix_modify(const Command& c) {
+    c.need(4, "fix_modify ID energy yes|no virial yes|no");
+    const auto fix = std::find_if(fixes_.begin(), fixes_.end(), [&](const Fix& f) {
+      return f.command.words[1].text == c.words[1].text;
+    });
+    if (fix == fixes_.end())
+      c.fail(1, fmt::format("no fix '{}' before this fix_modify", c.words[1].text));
+    for (std::size_t k = 2; k < c.words.size(); k += 2) {
+      const std::string& key = c.words[k].text;
+      if (key != "energy" && key != "virial")
+        c.fail(k, fmt::format("fix_modify {} is not translated", key), "energy and virial are");
+      c.need(k + 2, "fix_modify ID energy yes|no virial yes|no");
+      const std::string& value = c.words[k + 1].text;
+      if (value != "yes" && value != "no") c.fail(k + 1, "expected yes or no");
+      fix_counts_[{c.words[1].text, key}] = value == "yes";
+    }
   }
 
   void velocity(const Command& c) {
@@ -701,6 +758,10 @@ class Translator {
   std::array<bool, 3> periodic_{true, true, true};
   fs::path data_path_;
   std::optional<LammpsData> data_;
+  // Where the atom types were declared (read_data or create_box) and the pair style set: the
+  // positions of errors found only once the whole input is read (a type without a mass, a pair
+  // without pair_coeff).
+  SourcePosition data_at_, pair_style_at_;
   std::map<int, double> masses_;
   std::map<std::string, std::set<std::int64_t>> groups_;
   double global_cutoff_ = 0.0;
@@ -713,6 +774,8 @@ class Translator {
   bool norm_ = true;  // the lj-units default
   std::vector<std::int64_t> stages_;
   std::vector<std::pair<std::int64_t, std::string>> dumps_;
+  std::set<std::string> dump_ids_;
+  std::map<std::pair<std::string, std::string>, bool> fix_counts_;  // (fix ID, energy|virial)
   std::vector<std::string> final_dumps_;
 };
 
@@ -743,15 +806,15 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
   const bool all_zero = std::all_of(coeffs_.begin(), coeffs_.end(),
                                     [](const auto& kv) { return kv.second.style == "zero"; });
   if (!shift_ && !all_zero)
-    throw InputError("the input has no 'pair_modify shift yes'", end,
+    throw InputError("the input has no 'pair_modify shift yes'", pair_style_at_,
                      "macromd's pair potentials are shifted to zero at the cutoff; add it to the "
                      "input, or the energies will differ by the shift");
   if (!data_->bonds.empty()) {
     if (!bond_style_)
-      throw InputError("the atoms have bonds but the input has no 'bond_style harmonic'", end);
+      throw InputError("the atoms have bonds but the input has no 'bond_style harmonic'", data_at_);
     if (!special_bonds_)
       throw InputError(
-          "the atoms have bonds but the input has no 'special_bonds lj 0 1 1'", end,
+          "the atoms have bonds but the input has no 'special_bonds lj 0 1 1'", data_at_,
           "LAMMPS's default (lj 0 0 0) also leaves out 1-3 and 1-4 pairs, which macromd does "
           "not: write special_bonds lj 0 1 1");
   }
@@ -840,21 +903,23 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
           c.fail(4, fmt::format("a reflecting wall on one side of {} only is not translated",
                                 kAxes[d]));
       }
-    } else if (style == "wall/lj93") {
-      c.need(9, "fix ID all wall/lj93 FACE EDGE|COORD EPSILON SIGMA CUTOFF");
+    } else if (const WallKindSpec* kind = wall_kind_of_lammps_fix(style)) {
+      c.need(9, fmt::format("fix ID all {} FACE EDGE|COORD EPSILON SIGMA CUTOFF", style));
       const std::string& face = c.words[4].text;
       const int a = axis_of(c, 4, face[1] == 'l' ? 'l' : 'h');
       if (a >= dim || periodic_[a]) c.fail(4, "a wall needs boundary f on its axis");
       const bool lo = face[1] == 'l';
       const double position =
           c.words[5].text == "EDGE" ? (lo ? data_->lo[a] : data_->hi[a]) : c.number(5);
-      if (c.words.size() > 9) c.fail(9, "fix wall/lj93 keywords are not translated");
+      if (c.words.size() > 9) c.fail(9, fmt::format("fix {} keywords are not translated", style));
       walls += fmt::format(
-          "\n[[wall]]\nname = {}\naxis = {}\nposition = {}\nside = {}\nkind = \"lj93\"\n"
-          "epsilon = {}\nsigma = {}\ncutoff = {}\n",
+          "\n[[wall]]\nname = {}\naxis = {}\nposition = {}\nside = {}\nkind = {}\n"
+          "epsilon = {}\n",
           toml_string(c.words[1].text + "_" + face), toml_string(kAxes[a]), toml_float(position),
-          toml_string(lo ? "lo" : "hi"), toml_float(c.number(6)), toml_float(c.number(7)),
-          toml_float(c.number(8)));
+          toml_string(lo ? "lo" : "hi"), toml_string(kind->name), toml_float(c.number(6)));
+      // LAMMPS reads SIGMA of every wall style; the kinds whose law ignores it drop it.
+      if (kind->has_sigma) walls += fmt::format("sigma = {}\n", toml_float(c.number(7)));
+      walls += fmt::format("cutoff = {}\n", toml_float(c.number(8)));
     }
     if (style == "langevin") {
       c.need(8, "fix ID GROUP langevin TSTART TSTOP DAMP SEED");
@@ -915,10 +980,11 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
     const auto m = masses_.find(t);
     if (m == masses_.end())
       throw InputError(fmt::format("atom type {} has no mass (give it in Masses or with mass)", t),
-                       end);
+                       data_at_);
     const auto self = coeffs_.find({t, t});
     if (self == coeffs_.end())
-      throw InputError(fmt::format("atom type {} has no pair_coeff {} {}", t, t, t), end);
+      throw InputError(fmt::format("atom type {} has no pair_coeff {} {}", t, t, t),
+                       pair_style_at_);
     // A species' epsilon and sigma are its own LJ or Mie pair's; 1 for other potentials.
     const bool lj_like = self->second.style == "lj/cut" || self->second.style == "mie/cut";
     out += fmt::format("\n[[species]]\nname = \"type{}\"\nmass = {}\nepsilon = {}\nsigma = {}\n", t,
@@ -932,7 +998,7 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
         throw InputError(fmt::format("types {} and {} have no pair_coeff (LAMMPS would mix them; "
                                      "give it explicitly)",
                                      i, j),
-                         end);
+                         pair_style_at_);
       const PairCoeff& c = p->second;
       out += fmt::format("\n[[pair]]\nspecies = [\"type{}\", \"type{}\"]\n", i, j);
       if (c.style == "lj/cut") {
@@ -981,7 +1047,7 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
         throw InputError(fmt::format("bond type {} has no bond_coeff (nor Bond Coeffs in the data "
                                      "file)",
                                      t),
-                         end);
+                         data_at_);
       bond_types +=
           fmt::format("{}\"{}\" = {{ stiffness = {}, rest_length = {} }}", t > 1 ? ", " : "", t,
                       toml_float(2.0 * kr->first), toml_float(kr->second));
@@ -1045,6 +1111,27 @@ LammpsTranslation Translator::scenario(const std::string& input) const {
         "drag from the whole-step velocity, so from the second run on it differs from macromd "
         "(and from one LAMMPS run of the same length) by O(gamma dt)",
         input, stages_.size()));
+  // LAMMPS leaves a fix's energy out of pe (and a wall's virial out of the pressure) unless
+  // fix_modify says yes; macromd always counts them.
+  for (const Fix& f : fixes_) {
+    const std::string& style = f.command.words[3].text;
+    const std::string& id = f.command.words[1].text;
+    std::vector<std::string> left_out;
+    const auto counted = [&](const char* what) {
+      const auto it = fix_counts_.find({id, what});
+      return it != fix_counts_.end() && it->second;
+    };
+    const bool wall = wall_kind_of_lammps_fix(style) != nullptr;
+    if ((wall || style == "gravity") && !counted("energy"))
+      left_out.push_back("its energy from pe");
+    if (wall && !counted("virial")) left_out.push_back("its virial from press");
+    if (!left_out.empty())
+      result.warnings.push_back(fmt::format(
+          "{}:{}: warning: fix {} ({}): without 'fix_modify {} energy yes{}' LAMMPS leaves {}, "
+          "which macromd's potential_energy and pressure include",
+          f.command.file, f.command.line, id, style, id, wall ? " virial yes" : "",
+          fmt::join(left_out, " and ")));
+  }
   // fix move gives a tool its velocity at the first step; step 0's thermo counts the atoms'
   // own velocity, which macromd's tool already has.
   for (const Body& b : bodies) {
