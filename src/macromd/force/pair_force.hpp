@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "macromd/force/force_term.hpp"
+#include "macromd/force/gather_lanes.hpp"
 #include "macromd/force/pair_term.hpp"
 
 namespace macromd {
@@ -77,7 +78,20 @@ class PairForce final : public ForceTerm<D> {
     }
   }
 
+  // The per-lane sums of one block, kept in vector-shaped arrays across its rows.
+  struct LaneSums {
+    alignas(64) double xi[D][kLanes];
+    alignas(64) double fi[D][kLanes] = {};
+    alignas(64) double energy[kLanes] = {};
+    alignas(64) double w[kSymComponents<D>][kLanes] = {};
+    alignas(64) int si[kLanes] = {};
+    // The lanes' neighbour counts as doubles, so that the lane mask stays in the doubles' vectors.
+    alignas(64) double count[kLanes] = {};
+  };
+
   // One block: its rows are 16-bit offsets from `base` or 32-bit indices (Index), the same sum.
+  // Rows below the block's shortest count hold a neighbour in every lane and need no mask; only
+  // the rows after it (usually a few) test m against each lane's count.
   template <bool kTally, bool kMixed, typename Index>
   static void block_sum(std::size_t b, const Index* __restrict rows, std::uint32_t base,
                         std::uint32_t length, std::size_t n, const std::uint32_t* __restrict counts,
@@ -88,54 +102,59 @@ class PairForce final : public ForceTerm<D> {
     constexpr int kSym = kSymComponents<D>;
     const std::size_t first = b * kLanes;
     const std::size_t lanes = std::min(kLanes, n - first);
-    alignas(64) double xi[D][kLanes];
-    alignas(64) double fi[D][kLanes] = {};
-    alignas(64) double energy[kLanes] = {};
-    alignas(64) double w[kSym][kLanes] = {};
-    alignas(64) int si[kLanes] = {};
-    alignas(
-        64) double count[kLanes] = {};  // as doubles: the lane mask stays in the doubles' vectors
+    LaneSums s;
+    std::uint32_t shortest = lanes == kLanes ? length : 0;
     for (std::size_t k = 0; k < kLanes; ++k) {
-      for (int d = 0; d < D; ++d) xi[d][k] = k < lanes ? x[d][first + k] : 0.0;
-      if constexpr (kMixed) si[k] = k < lanes ? species[first + k] * ns : 0;
-      count[k] = k < lanes ? static_cast<double>(counts[first + k]) : 0.0;
+      for (int d = 0; d < D; ++d) s.xi[d][k] = k < lanes ? x[d][first + k] : 0.0;
+      if constexpr (kMixed) s.si[k] = k < lanes ? species[first + k] * ns : 0;
+      s.count[k] = k < lanes ? static_cast<double>(counts[first + k]) : 0.0;
+      if (k < lanes) shortest = std::min(shortest, counts[first + k]);
     }
-    for (std::uint32_t m = 0; m < length; ++m) {
-      // The row's indices widened first, so that the vectorised loop sees 32-bit indices only.
-      const Index* __restrict js = rows + m * kLanes;
-      alignas(32) std::uint32_t jm[kLanes];
-#pragma omp simd aligned(jm : 32)
-      for (std::size_t k = 0; k < kLanes; ++k) jm[k] = base + js[k];
-      const double mm = static_cast<double>(m);
-#pragma omp simd
-      for (std::size_t k = 0; k < kLanes; ++k) {
-        const std::uint32_t j = jm[k];
-        double dx[D], r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          dx[d] = xi[d][k] - x[d][j];
-          r2 += dx[d] * dx[d];
-        }
-        const auto& pp = kMixed ? params[si[k] + species[j]] : params[0];
-        const bool inside = (r2 < pp.rc2) & (mm < count[k]);
-        const PairTerm t = Potential::evaluate(r2, pp);
-        const double fr = inside ? t.force_over_r : 0.0;
-        for (int d = 0; d < D; ++d) fi[d][k] += fr * dx[d];
-        if constexpr (kTally) {
-          energy[k] += inside ? t.energy : 0.0;
-          int c = 0;
-          for (int a = 0; a < D; ++a) w[c++][k] += dx[a] * dx[a] * fr;
-          for (int a = 0; a < D; ++a)
-            for (int e = a + 1; e < D; ++e) w[c++][k] += dx[a] * dx[e] * fr;
-        }
-      }
-    }
+    rows_sum<kTally, kMixed, false>(rows, base, 0, shortest, species, params, x, s);
+    rows_sum<kTally, kMixed, true>(rows, base, shortest, length, species, params, x, s);
     for (std::size_t k = 0; k < lanes; ++k) {
       const std::size_t i = first + k;
-      for (int d = 0; d < D; ++d) f[d][i] += fi[d][k];
+      for (int d = 0; d < D; ++d) f[d][i] += s.fi[d][k];
       if constexpr (kTally) {
         // Each pair appears in both partners' rows: half of its energy and virial to each.
-        pe[i] += 0.5 * energy[k];
-        for (int c = 0; c < kSym; ++c) vir[c][i] += 0.5 * w[c][k];
+        pe[i] += 0.5 * s.energy[k];
+        for (int c = 0; c < kSym; ++c) vir[c][i] += 0.5 * s.w[c][k];
+      }
+    }
+  }
+
+  // Rows m_begin..m_end of one block into its lane sums; kMasked: lanes whose count is at most m
+  // (padding) add nothing.
+  template <bool kTally, bool kMixed, bool kMasked, typename Index>
+  [[gnu::always_inline]] static inline void rows_sum(
+      const Index* __restrict rows, std::uint32_t base, std::uint32_t m_begin, std::uint32_t m_end,
+      const int* __restrict species, const typename Potential::Pair* __restrict params,
+      const std::array<const double*, D>& x, LaneSums& s) {
+    for (std::uint32_t m = m_begin; m < m_end; ++m) {
+      alignas(64) double xj[D][kLanes];
+      alignas(64) std::uint32_t jm[kLanes];
+      gather_lanes<D>(rows + m * kLanes, base, x, xj, jm);
+      const double mm = static_cast<double>(m);
+#pragma omp simd aligned(xj : 64)
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        double dx[D], r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+          dx[d] = s.xi[d][k] - xj[d][k];
+          r2 += dx[d] * dx[d];
+        }
+        const auto& pp = kMixed ? params[s.si[k] + species[jm[k]]] : params[0];
+        bool inside = r2 < pp.rc2;
+        if constexpr (kMasked) inside = inside & (mm < s.count[k]);
+        const PairTerm t = Potential::evaluate(r2, pp);
+        const double fr = inside ? t.force_over_r : 0.0;
+        for (int d = 0; d < D; ++d) s.fi[d][k] += fr * dx[d];
+        if constexpr (kTally) {
+          s.energy[k] += inside ? t.energy : 0.0;
+          int c = 0;
+          for (int a = 0; a < D; ++a) s.w[c++][k] += dx[a] * dx[a] * fr;
+          for (int a = 0; a < D; ++a)
+            for (int e = a + 1; e < D; ++e) s.w[c++][k] += dx[a] * dx[e] * fr;
+        }
       }
     }
   }
