@@ -514,8 +514,8 @@ void Simulation<D>::write_gathered_state(StateWriter& out) const {
   // exactly when some rank's list is stale for a broken bond.
   std::int64_t changes[2] = {system_.exclusion_changes, list.exclusion_changes_at_build};
   comm_->sum_in_place(changes);
-  std::int64_t stride = static_cast<std::int64_t>(list.stride);
-  comm_->max_in_place({&stride, 1});
+  std::int64_t longest_row = static_cast<std::int64_t>(list.longest_row);
+  comm_->max_in_place({&longest_row, 1});
   if (!comm_->root()) return;
 
   whole.system.exclusion_changes = changes[0];
@@ -526,7 +526,7 @@ void Simulation<D>::write_gathered_state(StateWriter& out) const {
   out.tag("clock");
   out.put(integrator_.origin_step());
   out.put(integrator_.origin_time());
-  list.stride = static_cast<std::uint64_t>(stride);
+  list.longest_row = static_cast<std::uint64_t>(longest_row);
   list.exclusion_changes_at_build = changes[1];
   for (int d = 0; d < D; ++d) {
     list.x_at_build[d].resize(at_build.size());
