@@ -17,6 +17,36 @@
 #include "macromd/parallel/rank_migration.hpp"
 
 namespace macromd {
+namespace {
+
+template <int D>
+bool velocities_finite(const System<D>& system) {
+  const Particles<D>& p = system.particles;
+  for (int d = 0; d < D; ++d)
+    for (std::size_t i = 0; i < p.n_local(); ++i)
+      if (!std::isfinite(p.v[d][i])) return false;
+  return true;
+}
+
+// Frees the room the particle columns have beyond their size: appending one particle at a time
+// leaves up to as much again, for the whole run.
+template <int D>
+void shrink_columns(Particles<D>& p) {
+  const auto shrink = [](auto& columns) {
+    for (auto& c : columns) c.shrink_to_fit();
+  };
+  shrink(p.x);
+  shrink(p.v);
+  shrink(p.f);
+  shrink(p.image);
+  shrink(p.virial);
+  p.species.shrink_to_fit();
+  p.id.shrink_to_fit();
+  p.group.shrink_to_fit();
+  p.pe.shrink_to_fit();
+}
+
+}  // namespace
 
 template <int D>
 Simulation<D>::Simulation(System<D> system, ForceField<D> forces, EngineSettings settings)
@@ -265,7 +295,8 @@ void Simulation<D>::rebuild_neighbors() {
       rebalance();
     // A coordinate that is not finite on any rank is every rank's failure, before migration.
     if (comm_) run_agreed(*comm_, [&] { require_finite_positions(system_); });
-    domain_.update(system_);  // finite check, escapes removed, wrap, sort (a new sort epoch)
+    // Finite check, escapes removed, wrap, sort (a new sort epoch), in the list's cell grid.
+    domain_.update(system_, &neighbors_.cell_grid());
     // Every rank's broken bonds broken on all, before the exclusions are made anew.
     if (comm_ && !system_.bonds.empty()) share_broken_bonds(*comm_, system_.bonds, shared_broken_);
   }
@@ -306,8 +337,15 @@ bool Simulation<D>::update_neighbors() {
     }
   }
   if (stale) {
+    // The last good state may share the list's positions at its build, which the rebuild
+    // replaces: it keeps its own copy when the new state could not replace it (a velocity is
+    // not finite; non-finite positions stop the run in the domain step, before the list).
+    if (comm_ || !velocities_finite(system_)) last_good_.keep_own_positions();
     rebuild_neighbors();
-    last_good_.take(system_);  // positions just checked finite by the domain step
+    if (comm_)
+      last_good_.take(system_);  // migration may have brought particles of any state
+    else
+      last_good_.take_at_build(system_, neighbors_.positions_at_build());
     return true;
   }
   const auto timer = timers_.time(Phase::kHalo);
@@ -370,6 +408,7 @@ void Simulation<D>::prepare() {
   validate_setup(system_, settings_);
   if (grid_) keep_owned(system_.particles, *grid_);
   integrator_.set_clock_origin(system_.step, system_.time);
+  shrink_columns(system_.particles);  // the builders appended one particle at a time
   rebuild_neighbors();
   if (comm_)
     validate_start_distances_on_all_ranks();
@@ -475,8 +514,8 @@ void Simulation<D>::write_gathered_state(StateWriter& out) const {
   // exactly when some rank's list is stale for a broken bond.
   std::int64_t changes[2] = {system_.exclusion_changes, list.exclusion_changes_at_build};
   comm_->sum_in_place(changes);
-  std::int64_t stride = static_cast<std::int64_t>(list.stride);
-  comm_->max_in_place({&stride, 1});
+  std::int64_t longest_row = static_cast<std::int64_t>(list.longest_row);
+  comm_->max_in_place({&longest_row, 1});
   if (!comm_->root()) return;
 
   whole.system.exclusion_changes = changes[0];
@@ -487,7 +526,7 @@ void Simulation<D>::write_gathered_state(StateWriter& out) const {
   out.tag("clock");
   out.put(integrator_.origin_step());
   out.put(integrator_.origin_time());
-  list.stride = static_cast<std::uint64_t>(stride);
+  list.longest_row = static_cast<std::uint64_t>(longest_row);
   list.exclusion_changes_at_build = changes[1];
   for (int d = 0; d < D; ++d) {
     list.x_at_build[d].resize(at_build.size());
@@ -670,7 +709,7 @@ LastGoodState<D> Simulation<D>::gathered_last_good() const {
   for (std::size_t i = 0; i < records.size(); ++i) {
     records[i].id = mine.id[i];
     for (int d = 0; d < D; ++d) {
-      records[i].x[d] = mine.x[d][i];
+      records[i].x[d] = mine.positions()[d][i];
       records[i].v[d] = mine.v[d][i];
     }
     records[i].species = mine.species[i];
@@ -693,6 +732,45 @@ LastGoodState<D> Simulation<D>::gathered_last_good() const {
   whole.step = mine.step;
   whole.time = mine.time;
   return whole;
+}
+
+namespace {
+
+template <typename T>
+std::size_t capacity_bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+template <typename T, std::size_t K>
+std::size_t capacity_bytes(const std::array<std::vector<T>, K>& columns) {
+  std::size_t total = 0;
+  for (const auto& c : columns) total += capacity_bytes(c);
+  return total;
+}
+
+}  // namespace
+
+template <int D>
+std::vector<typename Simulation<D>::MemoryShare> Simulation<D>::memory_held() const {
+  const Particles<D>& p = system_.particles;
+  const LastGoodState<D>& g = last_good_;
+  return {
+      {"particles: x, v", capacity_bytes(p.x) + capacity_bytes(p.v)},
+      {"particles: f", capacity_bytes(p.f)},
+      {"particles: id, species, group",
+       capacity_bytes(p.id) + capacity_bytes(p.species) + capacity_bytes(p.group)},
+      {"particles: image", capacity_bytes(p.image)},
+      {"particles: pe, virial", capacity_bytes(p.pe) + capacity_bytes(p.virial)},
+      {"neighbour table", neighbors_.table().bytes()},
+      {"neighbour positions at build", neighbors_.positions_at_build_bytes()},
+      {"cell grid (neighbour list)", neighbors_.grid_bytes()},
+      {"cell grid (domain sort)", domain_.bytes()},
+      {"halo (ghost sources, shifts)",
+       halo_->size() * (sizeof(std::uint32_t) + D * sizeof(double))},
+      {"last good state (positions shared when possible)",
+       capacity_bytes(g.x) + capacity_bytes(g.v) + capacity_bytes(g.id) +
+           capacity_bytes(g.species) + capacity_bytes(g.group)},
+      {"whole-step velocities (observers)", capacity_bytes(velocity_scratch_)},
+  };
 }
 
 template class Simulation<2>;
