@@ -25,7 +25,6 @@ Distributed runs; docs/reliability.md).
    exits 1 with the manifest `failed` naming the file.
 """
 import argparse
-import csv
 import glob
 import json
 import os
@@ -36,29 +35,13 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpi_runs_test as base  # noqa: E402
+
 TIMEOUT = 90
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-
-
-def run(cmd, **kwargs):
-    try:
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT, **kwargs)
-    except subprocess.TimeoutExpired:
-        failures.append(f"timed out after {TIMEOUT} s (a hang): {' '.join(cmd)}")
-        print("FAIL: timeout", cmd)
-        return None
-
-
-def read_thermo(path):
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    return rows[0], rows[1:]
+base.TIMEOUT = TIMEOUT  # base.run's limit: these runs checkpoint and resume, so are longer
+failures = base.failures
+check, run, read_thermo = base.check, base.run, base.read_thermo
 
 
 def read_extxyz(path):

@@ -30,9 +30,9 @@ def check(condition, message):
         print("FAIL:", message)
 
 
-def run(cmd):
+def run(cmd, **kwargs):
     try:
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT)
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT, **kwargs)
     except subprocess.TimeoutExpired:
         failures.append(f"timed out after {TIMEOUT} s (a hang): {' '.join(cmd)}")
         print("FAIL: timeout", cmd)
