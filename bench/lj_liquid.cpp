@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 
+#include "lj_workload.hpp"
 #include "macromd/engine/simulation.hpp"
 #include "macromd/force/make_pair_force.hpp"
 #include "macromd/io/thermo_log.hpp"
@@ -62,16 +63,10 @@ int run(int cells, std::int64_t steps, double density, double temperature, int t
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 4) {
-    fmt::print(stderr, "usage: {} DIM CELLS STEPS [THERMO_EVERY]\n", argv[0]);
-    return 2;
-  }
-  const int dim = std::atoi(argv[1]);
-  const int cells = std::atoi(argv[2]);
-  const std::int64_t steps = std::atoll(argv[3]);
-  const int thermo = argc > 4 ? std::atoi(argv[4]) : 100;
-  if (dim == 2) return run<2>(cells, steps, 0.8, 1.0, thermo);
-  if (dim == 3) return run<3>(cells, steps, 0.8442, 1.44, thermo);
-  fmt::print(stderr, "DIM must be 2 or 3\n");
-  return 2;
+  return macromd::bench::run_lj_workload(argc, argv,
+                                         []<int D>(int cells, std::int64_t steps, double density,
+                                                   double temperature, int thermo_every) {
+                                           return run<D>(cells, steps, density, temperature,
+                                                         thermo_every);
+                                         });
 }
