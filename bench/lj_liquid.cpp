@@ -63,10 +63,5 @@ int run(int cells, std::int64_t steps, double density, double temperature, int t
 }  // namespace
 
 int main(int argc, char** argv) {
-  return macromd::bench::run_lj_workload(argc, argv,
-                                         []<int D>(int cells, std::int64_t steps, double density,
-                                                   double temperature, int thermo_every) {
-                                           return run<D>(cells, steps, density, temperature,
-                                                         thermo_every);
-                                         });
+  return macromd::bench::run_lj_workload(argc, argv, &run<2>, &run<3>);
 }

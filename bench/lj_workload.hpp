@@ -10,10 +10,12 @@
 
 namespace macromd::bench {
 
-// Calls run<2> or run<3>(cells, steps, density, temperature, thermo_every) as the arguments ask,
-// and returns its status; 2 with a usage line for arguments it cannot read.
-template <typename Runner>
-int run_lj_workload(int argc, char** argv, Runner run) {
+// run(cells, steps, density, temperature, thermo_every) of one dimension.
+using LjRun = int (*)(int, std::int64_t, double, double, int);
+
+// Calls run2 or run3 as the arguments ask and returns its status; 2 with a usage line for
+// arguments it cannot read.
+inline int run_lj_workload(int argc, char** argv, LjRun run2, LjRun run3) {
   if (argc < 4) {
     fmt::print(stderr, "usage: {} DIM CELLS STEPS [THERMO_EVERY]\n", argv[0]);
     return 2;
@@ -22,8 +24,8 @@ int run_lj_workload(int argc, char** argv, Runner run) {
   const int cells = std::atoi(argv[2]);
   const std::int64_t steps = std::atoll(argv[3]);
   const int thermo = argc > 4 ? std::atoi(argv[4]) : 100;
-  if (dim == 2) return run.template operator()<2>(cells, steps, 0.8, 1.0, thermo);
-  if (dim == 3) return run.template operator()<3>(cells, steps, 0.8442, 1.44, thermo);
+  if (dim == 2) return run2(cells, steps, 0.8, 1.0, thermo);
+  if (dim == 3) return run3(cells, steps, 0.8442, 1.44, thermo);
   fmt::print(stderr, "DIM must be 2 or 3\n");
   return 2;
 }
